@@ -1,0 +1,5 @@
+dmsnav_layer(NAME core DEPS yaml-cpp PRIVATE_DEPS)
+if(PNG_FOUND)
+  target_link_libraries(dmsnav_core PRIVATE PNG::PNG)
+  target_compile_definitions(dmsnav_core PRIVATE DMSNAV_HAVE_PNG=1)
+endif()

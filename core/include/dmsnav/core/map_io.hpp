@@ -1,0 +1,45 @@
+#pragma once
+/// map_server maps: the YAML description and the PGM (P2/P5, 8/16 bit) or PNG image, turned into
+/// an OccupancyGrid with nav2_map_server's exact pixel rules (map_io.cpp in nav2_map_server).
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/geometry.hpp"
+#include "dmsnav/core/messages.hpp"
+
+namespace dmsnav {
+
+enum class MapMode { kTrinary, kScale, kRaw };
+
+/// The fields of a map_server YAML file.
+struct MapDescription {
+  std::filesystem::path image{};  ///< resolved against the YAML file's folder
+  double resolution{0.05};        ///< metres per pixel
+  Pose2D origin{};                ///< pose of the lower-left pixel
+  bool negate{false};
+  double occupied_thresh{0.65};
+  double free_thresh{0.25};
+  MapMode mode{MapMode::kTrinary};
+};
+
+/// A decoded grey image, row 0 at the top as stored in the file.
+struct GrayImage {
+  uint32_t width{0};
+  uint32_t height{0};
+  uint32_t max_value{255};         ///< 255 or 65535
+  std::vector<uint16_t> pixels{};  ///< width * height grey values
+  std::vector<uint16_t> alpha{};   ///< empty when the image has no alpha channel
+};
+
+MapDescription loadMapDescription(const std::filesystem::path& yaml_file);
+GrayImage loadGrayImage(const std::filesystem::path& image_file);
+/// Occupancy from an image per nav2_map_server: row order flipped so that data[0] is the
+/// lower-left cell.
+msg::OccupancyGrid occupancyFromImage(const GrayImage& image, const MapDescription& description);
+/// loadMapDescription + loadGrayImage + occupancyFromImage, frame_id "map".
+msg::OccupancyGrid loadMap(const std::filesystem::path& yaml_file);
+
+}  // namespace dmsnav

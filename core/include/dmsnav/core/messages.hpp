@@ -1,0 +1,228 @@
+#pragma once
+/// ROS-shaped messages (SPEC 2.2) as plain aggregates: field names as in ROS 2, SI units,
+/// a default on every field, no behaviour (STYLE 5).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/geometry.hpp"
+#include "dmsnav/core/time.hpp"
+
+namespace dmsnav::msg {
+
+struct Header {
+  Time stamp{};
+  std::string frame_id{};
+  bool operator==(const Header&) const = default;
+};
+
+struct Vector3 {
+  double x{0.0};
+  double y{0.0};
+  double z{0.0};
+  bool operator==(const Vector3&) const = default;
+};
+
+struct Point {
+  double x{0.0};
+  double y{0.0};
+  double z{0.0};
+  bool operator==(const Point&) const = default;
+};
+
+struct Pose {
+  Point position{};
+  Quaternion orientation{};
+  bool operator==(const Pose&) const = default;
+};
+
+struct Twist {
+  Vector3 linear{};
+  Vector3 angular{};
+  bool operator==(const Twist&) const = default;
+};
+
+struct PoseStamped {
+  Header header{};
+  Pose pose{};
+  bool operator==(const PoseStamped&) const = default;
+};
+
+struct TwistStamped {
+  Header header{};
+  Twist twist{};
+  bool operator==(const TwistStamped&) const = default;
+};
+
+/// Row-major 6x6 covariance (x, y, z, rot x, rot y, rot z), as in geometry_msgs.
+using Covariance6 = std::array<double, 36>;
+/// Row-major 3x3 covariance, as in sensor_msgs/Imu.
+using Covariance3 = std::array<double, 9>;
+
+struct PoseWithCovariance {
+  Pose pose{};
+  Covariance6 covariance{};
+  bool operator==(const PoseWithCovariance&) const = default;
+};
+
+struct TwistWithCovariance {
+  Twist twist{};
+  Covariance6 covariance{};
+  bool operator==(const TwistWithCovariance&) const = default;
+};
+
+/// sensor_msgs/LaserScan. A range outside [range_min, range_max] (or inf / NaN) is no return.
+struct LaserScan {
+  Header header{};
+  float angle_min{0.0F};
+  float angle_max{0.0F};
+  float angle_increment{0.0F};
+  float time_increment{0.0F};
+  float scan_time{0.0F};
+  float range_min{0.0F};
+  float range_max{0.0F};
+  std::vector<float> ranges{};
+  std::vector<float> intensities{};
+  bool operator==(const LaserScan&) const = default;
+};
+
+/// sensor_msgs/Imu.
+struct Imu {
+  Header header{};
+  Quaternion orientation{};
+  Covariance3 orientation_covariance{};
+  Vector3 angular_velocity{};
+  Covariance3 angular_velocity_covariance{};
+  Vector3 linear_acceleration{};
+  Covariance3 linear_acceleration_covariance{};
+  bool operator==(const Imu&) const = default;
+};
+
+/// nav_msgs/Odometry: pose in header.frame_id (odom), twist in child_frame_id (base).
+struct Odometry {
+  Header header{};
+  std::string child_frame_id{};
+  PoseWithCovariance pose{};
+  TwistWithCovariance twist{};
+  bool operator==(const Odometry&) const = default;
+};
+
+/// nav_msgs/MapMetaData.
+struct MapMetaData {
+  Time map_load_time{};
+  float resolution{0.0F};  ///< metres per cell
+  uint32_t width{0};       ///< cells along x
+  uint32_t height{0};      ///< cells along y
+  Pose origin{};           ///< pose of cell (0, 0)'s lower-left corner in the map frame
+  bool operator==(const MapMetaData&) const = default;
+};
+
+/// nav_msgs/OccupancyGrid: row-major from the lower-left cell, -1 unknown, 0..100 occupancy.
+struct OccupancyGrid {
+  Header header{};
+  MapMetaData info{};
+  std::vector<int8_t> data{};
+  bool operator==(const OccupancyGrid&) const = default;
+};
+
+/// Nav2 cost values (nav2_costmap_2d/cost_values.hpp).
+inline constexpr uint8_t kFreeSpace = 0;
+inline constexpr uint8_t kInscribedInflatedObstacle = 253;
+inline constexpr uint8_t kLethalObstacle = 254;
+inline constexpr uint8_t kNoInformation = 255;
+
+/// nav2_msgs/Costmap: metadata plus uint8 costs with Nav2's values, row-major from lower-left.
+struct Costmap {
+  Header header{};
+  MapMetaData metadata{};
+  std::vector<uint8_t> data{};
+  bool operator==(const Costmap&) const = default;
+};
+
+/// nav_msgs/Path.
+struct Path {
+  Header header{};
+  std::vector<PoseStamped> poses{};
+  bool operator==(const Path&) const = default;
+};
+
+/// Contact sensor state (gazebo_msgs/ContactsState reduced to what the supervisor reads).
+struct BumperState {
+  Header header{};
+  bool contact{false};
+  bool operator==(const BumperState&) const = default;
+};
+
+/// sensor_msgs/BatteryState (the fields dmsnav fills). percentage is 0..100 here, as the
+/// thesis reports it (ROS uses 0..1; the bridge converts).
+struct BatteryState {
+  Header header{};
+  float voltage{0.0F};
+  float current{0.0F};
+  float percentage{0.0F};
+  bool present{true};
+  bool operator==(const BatteryState&) const = default;
+};
+
+/// One tracked obstacle (thesis Figures 34-35, costmap_converter's ObstacleMsg shape).
+struct Obstacle {
+  Header header{};
+  std::string id{};  ///< UUID string
+  Point position{};
+  Vector3 velocity{};
+  Vector3 size{};
+  Quaternion orientation{};
+  std::vector<Point> polygon{};
+  double score{0.0};
+  bool operator==(const Obstacle&) const = default;
+};
+
+struct ObstacleArray {
+  Header header{};
+  std::vector<Obstacle> obstacles{};
+  bool operator==(const ObstacleArray&) const = default;
+};
+
+/// Helpers to move between the 3D message shapes and the plane.
+Pose2D toPose2D(const Pose& pose);
+Pose toPose(const Pose2D& pose);
+
+}  // namespace dmsnav::msg
+
+namespace dmsnav::msg {
+
+/// lifecycle_msgs: the primary states and transitions of a managed node.
+enum class LifecycleState { kUnconfigured, kInactive, kActive, kFinalized };
+enum class LifecycleTransition { kConfigure, kActivate, kDeactivate, kCleanup, kShutdown };
+
+struct ChangeStateRequest {
+  LifecycleTransition transition{LifecycleTransition::kActivate};
+};
+struct ChangeStateResponse {
+  bool success{false};
+};
+struct GetStateRequest {};
+struct GetStateResponse {
+  LifecycleState state{LifecycleState::kUnconfigured};
+};
+
+/// std_srvs/Trigger.
+struct TriggerRequest {};
+struct TriggerResponse {
+  bool success{false};
+  std::string message{};
+};
+
+/// The simulator's `/restart_sensor` service: asks the named driver ("lidar", "imu", "odom") to
+/// restart. A dead driver comes back after its fault's `restarts_needed` requests.
+struct RestartSensorRequest {
+  std::string sensor{};
+};
+struct RestartSensorResponse {
+  bool success{false};  ///< true when the driver is publishing again after this request
+  std::string message{};
+};
+
+}  // namespace dmsnav::msg

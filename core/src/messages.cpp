@@ -1,0 +1,31 @@
+#include "dmsnav/core/messages.hpp"
+
+#include "dmsnav/core/event.hpp"
+
+namespace dmsnav {
+
+namespace msg {
+
+Pose2D toPose2D(const Pose& pose) {
+  return {pose.position.x, pose.position.y, yawFromQuaternion(pose.orientation)};
+}
+
+Pose toPose(const Pose2D& pose) {
+  Pose out;
+  out.position = {pose.x, pose.y, 0.0};
+  out.orientation = quaternionFromRpy(0.0, 0.0, pose.theta);
+  return out;
+}
+
+}  // namespace msg
+
+std::string Event::text(const std::string& key) const {
+  for (const auto& [k, v] : fields) {
+    if (k == key) {
+      if (const auto* s = std::get_if<std::string>(&v)) return *s;
+    }
+  }
+  return {};
+}
+
+}  // namespace dmsnav

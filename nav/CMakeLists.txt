@@ -1,0 +1,1 @@
+dmsnav_layer(NAME nav DEPS dmsnav::core dmsnav::bt)

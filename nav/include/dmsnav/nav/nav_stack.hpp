@@ -1,0 +1,65 @@
+#pragma once
+/// The Nav2-equivalent navigation stack (system `std`, SPEC 6) assembled for one episode.
+/// It sees the robot only through the bus:
+///   subscribes  /map (OccupancyGrid, latched), /scan, /odom, /initialpose (PoseStamped)
+///   publishes   /cmd_vel_nav (Twist; /cmd_vel too when `direct_cmd_vel`), /plan (Path),
+///               /local_plan (Path), /local_costmap/costmap and /global_costmap/costmap
+///               (Costmap), /dmsnav/events (recoveries)
+///   services    /planner_server/change_state, /planner_server/get_state,
+///               /controller_server/change_state, /controller_server/get_state,
+///               /global_costmap/clear_entirely, /local_costmap/clear_entirely
+/// The navigator ticks its behavior tree every bt_loop_duration (10 ms) of simulated time.
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/bus.hpp"
+#include "dmsnav/core/executor.hpp"
+#include "dmsnav/core/geometry.hpp"
+
+namespace dmsnav::nav {
+
+struct NavParams;  // nav_params.hpp
+
+enum class NavStatus { kIdle, kRunning, kSucceeded, kAborted, kCanceled };
+
+struct NavStackOptions {
+  /// Nav2-style parameter file overriding the defaults (empty = defaults only).
+  std::filesystem::path params_file{};
+  /// The navigate-to-pose tree (empty = the project's default tree).
+  std::filesystem::path tree_file{};
+  /// Publish the controller's output on /cmd_vel as well as /cmd_vel_nav (true until a velocity
+  /// mux sits between them).
+  bool direct_cmd_vel{true};
+};
+
+class NavStack {
+ public:
+  NavStack(const NavStackOptions& options, Bus& bus, Executor& executor);
+  ~NavStack();
+  NavStack(const NavStack&) = delete;
+  NavStack& operator=(const NavStack&) = delete;
+
+  /// NavigateToPose: starts (or preempts with) a goal in the map frame.
+  void navigateToPose(const Pose2D& goal);
+  void cancel();
+  NavStatus status() const;
+  /// Why the last goal aborted (empty otherwise).
+  std::string abortReason() const;
+  /// How many times each recovery behavior ran: keys spin, backup, wait, clear_costmap,
+  /// drive_on_heading.
+  std::map<std::string, int> recoveryCounts() const;
+  /// Parameter keys found in the file that the stack does not implement (reported, not dropped
+  /// silently).
+  const std::vector<std::string>& unsupportedParameters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dmsnav::nav

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: install what is missing, build, and run the thesis evaluation on the built-in
+# suites. Results land in results/thesis/ (report.md, summary.json, results.jsonl, replays).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh release
+build/release/apps/dmsnav eval thesis --out results/thesis --replay failures "$@"
+echo "report: results/thesis/report.md"

@@ -1,0 +1,1 @@
+dmsnav_layer(NAME sim DEPS dmsnav::core)

@@ -1,0 +1,73 @@
+#pragma once
+/// The simulator of one episode: robot, sensors, pedestrians, objects, faults and ground truth.
+/// It registers its components on the executor and talks to the rest of dmsnav only through the
+/// bus (SPEC 2.1):
+///   subscribes  /cmd_vel (msg::Twist)
+///   publishes   /scan (LaserScan, 5 Hz), /imu (Imu, 50 Hz), /odom (Odometry, 30 Hz),
+///               /bumper_states (BumperState), /battery_state (BatteryState), /dmsnav/events
+///   services    /restart_sensor (RestartSensorRequest -> RestartSensorResponse)
+///   calls       /planner_server/change_state (planner `deactivate` fault)
+/// Only the simulator and the metrics see ground truth (the accessors below).
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "dmsnav/core/bus.hpp"
+#include "dmsnav/core/executor.hpp"
+#include "dmsnav/sim/world_config.hpp"
+
+namespace dmsnav::sim {
+
+/// Ground-truth state of one pedestrian.
+struct PedestrianTruth {
+  Vec2 position{};
+  Vec2 velocity{};
+  double radius{0.15};
+};
+
+/// What the robot touched.
+enum class ContactKind { kNone, kWall, kObject, kPedestrian };
+
+struct GroundTruth {
+  Pose2D pose{};              ///< true pose in the map frame
+  double linear_speed{0.0};   ///< m/s
+  double angular_speed{0.0};  ///< rad/s
+  double roll{0.0};
+  double pitch{0.0};
+  ContactKind contact{ContactKind::kNone};  ///< current contact
+  int collisions{0};                        ///< contact episodes started so far
+  double path_length{0.0};                  ///< m travelled
+  double min_pedestrian_distance{0.0};      ///< m, footprint to disc edge, min so far (inf if none)
+  double battery_percentage{100.0};
+  std::vector<PedestrianTruth> pedestrians{};
+};
+
+class Simulation {
+ public:
+  /// Registers the physics (priority -100) and sensor components on `executor`.
+  Simulation(const WorldConfig& config, Bus& bus, Executor& executor);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const GroundTruth& truth() const;
+  /// A hash of the true trajectory so far (poses at every physics step, bit patterns), for the
+  /// determinism tests.
+  uint64_t trajectoryHash() const;
+  /// Polygons of the objects (true world), for replays.
+  std::vector<Polygon> objectPolygons() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Reads an ETH/UCY trajectory file (`frame id x y`, whitespace separated) and returns the samples
+/// of pedestrian `id`, with t = frame / frame_rate_hz. Malformed rows are an InputError naming the
+/// file and line; an id with no rows is an error too.
+std::vector<TrajectorySample> loadTrajectoryFile(const std::string& file, int id,
+                                                 double frame_rate_hz);
+
+}  // namespace dmsnav::sim
