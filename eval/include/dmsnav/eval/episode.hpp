@@ -1,0 +1,98 @@
+#pragma once
+/// One episode's result (SPEC 10, 11.1) and the replay data recorded while it ran. The scenario
+/// loader and episode runner produce these; campaigns, reports and replays consume them.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/event.hpp"
+#include "dmsnav/core/geometry.hpp"
+#include "dmsnav/core/messages.hpp"
+
+namespace dmsnav::eval {
+
+/// SPEC 10.1 outcomes, plus `error` for an episode that threw or crashed in a campaign.
+enum class Outcome { kSuccess, kCollision, kTimeout, kAborted, kErrorState, kFailed, kError };
+
+/// The JSON spelling: success, collision, timeout, aborted, error_state, failed, error.
+const char* outcomeName(Outcome outcome);
+std::optional<Outcome> outcomeFromName(const std::string& name);
+
+struct EpisodeMetrics {
+  std::optional<double> time_to_goal{};             ///< s; null when the goal was not reached
+  double path_length{0.0};                          ///< m
+  std::optional<double> min_pedestrian_distance{};  ///< m; null when there are no pedestrians
+  int collisions{0};
+  bool wait_ran{false};
+  std::map<std::string, int> recoveries{
+      {"spin", 0}, {"backup", 0}, {"wait", 0}, {"clear_costmap", 0}};
+  int supervisor_events{0};
+  double battery_end{100.0};  ///< %
+  double sim_time{0.0};       ///< s
+  double wall_time{0.0};      ///< s (the only field that differs between identical runs)
+  /// The shortest collision-free path length from start to goal on the map (for path ratios).
+  std::optional<double> shortest_path_length{};
+};
+
+struct EpisodeResult {
+  std::string scenario{};
+  std::string system{};
+  uint64_t seed{0};
+  Outcome outcome{Outcome::kError};
+  /// Expectation name -> held (SPEC 10.2), in the scenario's order.
+  std::vector<std::pair<std::string, bool>> expectations{};
+  EpisodeMetrics metrics{};
+  std::vector<Event> events{};
+  std::string error_message{};  ///< outcome error: what went wrong
+  uint64_t trajectory_hash{0};
+};
+
+/// One recorded instant of an episode, downsampled for replays.
+struct ReplayFrame {
+  double t{0.0};
+  Pose2D robot{};                   ///< ground truth
+  std::vector<Vec2> scan_points{};  ///< LIDAR hits in the map frame
+  std::vector<Vec2> pedestrians{};  ///< ground truth centres
+  std::vector<Vec2> global_plan{};  ///< map frame
+  std::vector<Vec2> local_plan{};   ///< map frame
+  /// Tracked obstacles (dynamic system): centre, velocity.
+  std::vector<std::pair<Vec2, Vec2>> tracks{};
+  std::vector<Vec2> blobs{};
+  /// Index into ReplayData::costmaps of the latest costmap snapshot (-1: none).
+  int local_costmap{-1};
+};
+
+/// A costmap snapshot for the replay's layer toggle.
+struct CostmapSnapshot {
+  double t{0.0};
+  std::string layer{};      ///< "local", "global", "dynamic", ...
+  msg::MapMetaData info{};  ///< origin in the map frame
+  std::vector<uint8_t> data{};
+};
+
+/// A behavior-tree transition for the replay timeline.
+struct TreeTransition {
+  double t{0.0};
+  std::string tree{};  ///< "navigator", "supervisor"
+  std::string node{};  ///< node path
+  std::string from{};
+  std::string to{};
+};
+
+struct ReplayData {
+  std::string title{};
+  msg::OccupancyGrid map{};
+  Polygon footprint{};
+  std::vector<Polygon> objects{};
+  std::vector<double> pedestrian_radii{};
+  std::vector<ReplayFrame> frames{};
+  std::vector<CostmapSnapshot> costmaps{};
+  std::vector<TreeTransition> tree_transitions{};
+  std::optional<Pose2D> goal{};
+  EpisodeResult result{};
+};
+
+}  // namespace dmsnav::eval
