@@ -1,0 +1,275 @@
+#include "dmsnav/core/map_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/error.hpp"
+
+namespace dmsnav {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A scratch folder per test, removed afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name)
+      : path_(fs::temp_directory_path() / ("dmsnav_map_io_" + name)) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, const std::string& bytes) const {
+    std::ofstream out(path_ / name, std::ios::binary);
+    out << bytes;
+    return path_ / name;
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string yamlFor(const std::string& image, const std::string& extra = {}) {
+  return "image: " + image +
+         "\nresolution: 0.1\norigin: [1.5, -2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+         "free_thresh: 0.196\n" +
+         extra;
+}
+
+/// A 3 x 2 P5 image: top row black, grey, white; bottom row white, mid-grey, black.
+std::string smallP5() {
+  std::string s = "P5\n# comment\n3 2\n255\n";
+  for (int v : {0, 128, 255, 255, 200, 0}) s.push_back(static_cast<char>(v));
+  return s;
+}
+
+// --- An independent reading of the external maps: its own header parser and integer-only
+// thresholds, so a bug in map_io cannot cancel out in the comparison.
+struct RawPgm {
+  int width{0};
+  int height{0};
+  int max_value{0};
+  std::vector<int> pixels;
+};
+
+RawPgm readRawP5(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string magic;
+  in >> magic;
+  RawPgm out;
+  std::vector<int> header;
+  while (header.size() < 3) {
+    in >> std::ws;
+    if (in.peek() == '#') {
+      std::string comment;
+      std::getline(in, comment);
+      continue;
+    }
+    int v = 0;
+    in >> v;
+    header.push_back(v);
+  }
+  in.get();  // the single whitespace before the raster
+  out.width = header[0];
+  out.height = header[1];
+  out.max_value = header[2];
+  std::vector<char> raster(static_cast<std::size_t>(out.width * out.height));
+  in.read(raster.data(), static_cast<std::streamsize>(raster.size()));
+  for (char c : raster) out.pixels.push_back(static_cast<unsigned char>(c));
+  return out;
+}
+
+struct Counts {
+  int64_t occupied{0};
+  int64_t free{0};
+  int64_t unknown{0};
+};
+
+TEST(MapIo, ExternalMapsMatchAnIndependentCountOfTheImage) {
+  const fs::path dir = fs::path(DMSNAV_SHARED_DIR) / "external" / "maps";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "no external maps at " << dir;
+  int maps = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const MapDescription d = loadMapDescription(entry.path());
+    const msg::OccupancyGrid grid = loadMap(entry.path());
+    const RawPgm raw = readRawP5(d.image);
+    ASSERT_EQ(raw.max_value, 255);
+    EXPECT_EQ(grid.info.width, static_cast<uint32_t>(raw.width));
+    EXPECT_EQ(grid.info.height, static_cast<uint32_t>(raw.height));
+    EXPECT_FLOAT_EQ(grid.info.resolution, static_cast<float>(d.resolution));
+    EXPECT_DOUBLE_EQ(grid.info.origin.position.x, d.origin.x);
+    EXPECT_DOUBLE_EQ(grid.info.origin.position.y, d.origin.y);
+    // Trinary: occupied when (255 - v) / 255 > occ_thresh, i.e. 255 - v > 255 * occ_thresh.
+    Counts expected;
+    for (int v : raw.pixels) {
+      const double darkness = 255.0 - v;
+      if (darkness > 255.0 * d.occupied_thresh) {
+        ++expected.occupied;
+      } else if (darkness < 255.0 * d.free_thresh) {
+        ++expected.free;
+      } else {
+        ++expected.unknown;
+      }
+    }
+    Counts got;
+    for (int8_t c : grid.data) {
+      if (c == 100) ++got.occupied;
+      if (c == 0) ++got.free;
+      if (c == -1) ++got.unknown;
+    }
+    EXPECT_EQ(got.occupied, expected.occupied);
+    EXPECT_EQ(got.free, expected.free);
+    EXPECT_EQ(got.unknown, expected.unknown);
+    EXPECT_GT(got.occupied, 0);
+    // Row flip: grid cell (0, 0) is the image's bottom-left pixel.
+    const int bottom_left = raw.pixels[static_cast<std::size_t>((raw.height - 1) * raw.width)];
+    const int8_t cell = grid.data[0];
+    EXPECT_EQ(cell == 100, 255.0 - bottom_left > 255.0 * d.occupied_thresh);
+    ++maps;
+  }
+  EXPECT_GE(maps, 3);
+}
+
+TEST(MapIo, TrinaryFlipsRowsAndThresholds) {
+  TempDir tmp("trinary");
+  tmp.write("m.pgm", smallP5());
+  const auto grid = loadMap(tmp.write("m.yaml", yamlFor("m.pgm")));
+  ASSERT_EQ(grid.info.width, 3u);
+  ASSERT_EQ(grid.info.height, 2u);
+  EXPECT_EQ(grid.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(grid.info.origin.position.x, 1.5);
+  // data[0..2] is the bottom image row (255, 200, 0): occ 0, 0.216 (unknown), 1.
+  EXPECT_EQ(grid.data, (std::vector<int8_t>{0, -1, 100, 100, -1, 0}));
+}
+
+TEST(MapIo, NegateSwapsBlackAndWhite) {
+  TempDir tmp("negate");
+  tmp.write("m.pgm", smallP5());
+  std::string y = yamlFor("m.pgm");
+  y.replace(y.find("negate: 0"), 9, "negate: true");
+  const auto grid = loadMap(tmp.write("m.yaml", y));
+  EXPECT_EQ(grid.data, (std::vector<int8_t>{100, 100, 0, 0, -1, 100}));
+}
+
+TEST(MapIo, ScaleAndRawModes) {
+  TempDir tmp("modes");
+  tmp.write("m.pgm", smallP5());
+  const auto scale = loadMap(tmp.write("s.yaml", yamlFor("m.pgm", "mode: scale\n")));
+  // 200: occ = 55/255 = 0.2157 -> rint((0.2157 - 0.196) / (0.65 - 0.196) * 100) = 4.
+  // 128: occ = 0.498 -> rint(66.5...) = 67.
+  EXPECT_EQ(scale.data, (std::vector<int8_t>{0, 4, 100, 100, 67, 0}));
+  const auto raw = loadMap(tmp.write("r.yaml", yamlFor("m.pgm", "mode: raw\n")));
+  // Raw: the 0..255 value itself when it is in 0..100, else unknown.
+  EXPECT_EQ(raw.data, (std::vector<int8_t>{-1, -1, 0, 0, -1, -1}));
+}
+
+TEST(MapIo, AsciiAnd16BitPgmDecode) {
+  TempDir tmp("formats");
+  const GrayImage p2 = loadGrayImage(tmp.write("a.pgm", "P2\n2 2\n# c\n15\n0 15\n7 3\n"));
+  EXPECT_EQ(p2.max_value, 15u);
+  EXPECT_EQ(p2.pixels, (std::vector<uint16_t>{0, 15, 7, 3}));
+  std::string p5 = "P5 2 1 65535\n";
+  for (int b : {0xFF, 0xFE, 0x01, 0x00}) p5.push_back(static_cast<char>(b));
+  const GrayImage wide = loadGrayImage(tmp.write("w.pgm", p5));
+  EXPECT_EQ(wide.max_value, 65535u);
+  EXPECT_EQ(wide.pixels, (std::vector<uint16_t>{0xFFFE, 0x0100}));
+  // 16-bit shade is value / 65535: 0xFFFE is white (free), 0x0100 black (occupied).
+  tmp.write("m.yaml", yamlFor("w.pgm"));
+  EXPECT_EQ(loadMap(tmp.write("m.yaml", yamlFor("w.pgm"))).data, (std::vector<int8_t>{0, 100}));
+}
+
+TEST(MapIo, AlphaIsAveragedInTrinaryAndUnknownInScale) {
+  // map_server: trinary averages (r, g, b, alpha); scale makes any non-opaque pixel unknown.
+  GrayImage image;
+  image.width = 2;
+  image.height = 1;
+  image.pixels = {0, 0};
+  image.alpha = {255, 0};
+  MapDescription d;
+  d.free_thresh = 0.196;
+  // Opaque black: mean (0,0,0,255) = 63.75 -> occ 0.75 > 0.65 occupied; transparent black:
+  // mean 0 -> occ 1 occupied.
+  EXPECT_EQ(occupancyFromImage(image, d).data, (std::vector<int8_t>{100, 100}));
+  image.pixels = {255, 255};
+  // Opaque white: occ 0 free; transparent white: mean 191.25 -> occ 0.25 unknown.
+  EXPECT_EQ(occupancyFromImage(image, d).data, (std::vector<int8_t>{0, -1}));
+  d.mode = MapMode::kScale;
+  EXPECT_EQ(occupancyFromImage(image, d).data, (std::vector<int8_t>{0, -1}));
+  image.pixels = {0, 0};
+  EXPECT_EQ(occupancyFromImage(image, d).data, (std::vector<int8_t>{100, -1}));
+}
+
+void expectInputError(const fs::path& yaml, const std::string& needle) {
+  try {
+    loadMap(yaml);
+    FAIL() << "expected an InputError for " << yaml;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(MapIo, MissingImageIsAnInputError) {
+  TempDir tmp("missing");
+  expectInputError(tmp.write("m.yaml", yamlFor("nope.pgm")), "nope.pgm");
+  expectInputError(tmp.path() / "absent.yaml", "no such file");
+}
+
+TEST(MapIo, BadYamlKeysAreInputErrorsWithLine) {
+  TempDir tmp("keys");
+  tmp.write("m.pgm", smallP5());
+  expectInputError(tmp.write("a.yaml", yamlFor("m.pgm", "colour: red\n")), "a.yaml:7: colour");
+  std::string no_res = yamlFor("m.pgm");
+  no_res.replace(no_res.find("resolution: 0.1\n"), 16, "");
+  expectInputError(tmp.write("b.yaml", no_res), "resolution");
+  expectInputError(tmp.write("c.yaml", yamlFor("m.pgm", "mode: fancy\n")), "mode");
+  std::string bad_origin = yamlFor("m.pgm");
+  bad_origin.replace(bad_origin.find("[1.5, -2.0, 0.0]"), 16, "[1.5, -2.0]");
+  expectInputError(tmp.write("d.yaml", bad_origin), "origin");
+  std::string bad_negate = yamlFor("m.pgm");
+  bad_negate.replace(bad_negate.find("negate: 0"), 9, "negate: 2");
+  expectInputError(tmp.write("e.yaml", bad_negate), "negate");
+}
+
+TEST(MapIo, BadThresholdsAreInputErrors) {
+  TempDir tmp("thresholds");
+  tmp.write("m.pgm", smallP5());
+  std::string swapped = yamlFor("m.pgm");
+  swapped.replace(swapped.find("free_thresh: 0.196"), 18, "free_thresh: 0.7");
+  expectInputError(tmp.write("a.yaml", swapped), "free_thresh");
+  std::string too_big = yamlFor("m.pgm");
+  too_big.replace(too_big.find("occupied_thresh: 0.65"), 21, "occupied_thresh: 1.5");
+  expectInputError(tmp.write("b.yaml", too_big), "occupied_thresh");
+  std::string nan = yamlFor("m.pgm");
+  nan.replace(nan.find("resolution: 0.1"), 15, "resolution: .nan");
+  expectInputError(tmp.write("c.yaml", nan), "resolution");
+}
+
+TEST(MapIo, MalformedPgmIsAnInputError) {
+  TempDir tmp("malformed");
+  const std::vector<std::string> bad = {
+      "P5\n3 2\n255\n\x01\x02",  // truncated raster
+      "P5\n-3 2\n255\n",         // negative width
+      "P5\n3 2\n70000\n",        // maxval too large
+      "P2\n2 1\n10\n3 11\n",     // value above maxval
+      "P2\n2 1\n10\n3\n",        // too few values
+      "P7\n2 1\n255\n",          // not a PGM
+      "",                        // empty
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const fs::path image = tmp.write("b" + std::to_string(i) + ".pgm", bad[i]);
+    EXPECT_THROW(loadGrayImage(image), InputError) << "case " << i;
+  }
+}
+
+}  // namespace
+}  // namespace dmsnav
