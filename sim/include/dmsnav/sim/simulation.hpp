@@ -25,7 +25,33 @@ struct PedestrianTruth {
   Vec2 position{};
   Vec2 velocity{};
   double radius{0.15};
+  /// False while a `trajectory` pedestrian is outside its recorded time span: it is then not in
+  /// the world (not seen, not touched, not in the minimum distance).
+  bool active{true};
 };
+
+/// Events the simulator publishes on kEventsTopic (docs/sim.md):
+///   "fault"             target lidar|imu|odom|planner|robot, kind dropout|deactivate|tilt;
+///                       dropout: restarts_needed (int, -1 never); planner: service_available,
+///                       success (bools); tilt: roll_deg, pitch_deg, duration
+///   "restart_requested" target lidar|imu|odom, success (true when the driver publishes again)
+///   "contact"           phase start|end, with wall|object|pedestrian
+inline constexpr const char* kFaultEvent = "fault";
+inline constexpr const char* kRestartEvent = "restart_requested";
+inline constexpr const char* kContactEvent = "contact";
+
+/// Topic and service names (SPEC 2.1).
+inline constexpr const char* kCmdVelTopic = "/cmd_vel";
+inline constexpr const char* kScanTopic = "/scan";
+inline constexpr const char* kImuTopic = "/imu";
+inline constexpr const char* kOdomTopic = "/odom";
+inline constexpr const char* kBumperTopic = "/bumper_states";
+inline constexpr const char* kBatteryTopic = "/battery_state";
+inline constexpr const char* kRestartSensorService = "/restart_sensor";
+inline constexpr const char* kPlannerChangeStateService = "/planner_server/change_state";
+/// A /cmd_vel older than this is ignored and the robot brakes to a stop (a dead-man timeout,
+/// like the TurtleBot3 driver's command timeout).
+inline constexpr double kCmdVelTimeout = 0.5;  ///< s
 
 /// What the robot touched.
 enum class ContactKind { kNone, kWall, kObject, kPedestrian };
@@ -65,8 +91,13 @@ class Simulation {
 };
 
 /// Reads an ETH/UCY trajectory file (`frame id x y`, whitespace separated) and returns the samples
-/// of pedestrian `id`, with t = frame / frame_rate_hz. Malformed rows are an InputError naming the
-/// file and line; an id with no rows is an error too.
+/// of pedestrian `id`, sorted by time. `frame_rate_hz` is samples per second (SPEC 4 default
+/// 2.5 Hz); the files number video frames, stepping by a constant frame_step per sample (10 in
+/// ETH/UCY, 25 fps video), so t = frame / frame_step / frame_rate_hz, frame_step being the
+/// greatest common divisor of the gaps between the file's distinct frame numbers (1 for a file
+/// that numbers samples). Blank lines and `#` comments are skipped. Malformed rows (not four
+/// numbers, non-integral frame or id, NaN/inf, a repeated frame for the id) are an InputError
+/// naming the file and line; an id with no rows is an error too.
 std::vector<TrajectorySample> loadTrajectoryFile(const std::string& file, int id,
                                                  double frame_rate_hz);
 

@@ -131,6 +131,5 @@ struct WorldConfig {
   std::vector<FaultConfig> faults{};
   uint64_t seed{0};
 };
-};
 
 }  // namespace dmsnav::sim

@@ -1,0 +1,35 @@
+#include "sensors.hpp"
+
+namespace dmsnav::sim {
+namespace {
+
+// TurtleBot3's 3S LiPo: 12.6 V full, about 10.5 V empty (linear in the charge here).
+constexpr double kEmptyVoltage = 10.5;
+constexpr double kFullVoltage = 12.6;
+
+}  // namespace
+
+BumperSensor::BumperSensor(SimState& state)
+    : state_(state), period_(Duration::fromHz(state.config.bumper.rate_hz)) {}
+
+void BumperSensor::tick(Time now) {
+  msg::BumperState m;
+  m.header = {now, "bumper_link"};
+  m.contact = state_.bumper_contact;
+  state_.bus.publish(kBumperTopic, m);
+}
+
+BatterySensor::BatterySensor(SimState& state)
+    : state_(state), period_(Duration::fromHz(state.config.battery.rate_hz)) {}
+
+void BatterySensor::tick(Time now) {
+  const double pct = state_.truth.battery_percentage;
+  msg::BatteryState m;
+  m.header = {now, "battery"};
+  m.percentage = static_cast<float>(pct);
+  m.voltage = static_cast<float>(kEmptyVoltage + (kFullVoltage - kEmptyVoltage) * pct / 100.0);
+  m.present = true;
+  state_.bus.publish(kBatteryTopic, m);
+}
+
+}  // namespace dmsnav::sim

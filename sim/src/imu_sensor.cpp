@@ -1,0 +1,52 @@
+#include <cmath>
+
+#include "sensors.hpp"
+
+namespace dmsnav::sim {
+namespace {
+
+constexpr double kGravity = 9.80665;  // m/s^2
+
+msg::Covariance3 diagonal(double sigma) {
+  const double v = sigma * sigma;
+  return {v, 0.0, 0.0, 0.0, v, 0.0, 0.0, 0.0, v};
+}
+
+}  // namespace
+
+ImuSensor::ImuSensor(SimState& state)
+    : state_(state),
+      period_(Duration::fromHz(state.config.imu.rate_hz)),
+      rng_(deriveSeed(state.config.seed, kSensorStream, 1)) {
+  const ImuConfig& c = state.config.imu;
+  imu_.header.frame_id = "imu_link";
+  imu_.orientation_covariance = diagonal(c.orientation_sigma);
+  imu_.angular_velocity_covariance = diagonal(c.gyro_sigma);
+  imu_.linear_acceleration_covariance = diagonal(c.accel_sigma);
+}
+
+void ImuSensor::tick(Time now) {
+  if (!state_.drivers[static_cast<std::size_t>(Driver::kImu)].alive) return;
+  const ImuConfig& c = state_.config.imu;
+  const GroundTruth& truth = state_.truth;
+  const double roll = truth.roll + rng_.normal(0.0, c.orientation_sigma);
+  const double pitch = truth.pitch + rng_.normal(0.0, c.orientation_sigma);
+  const double yaw = truth.pose.theta + rng_.normal(0.0, c.orientation_sigma);
+  imu_.header.stamp = now;
+  imu_.orientation = quaternionFromRpy(roll, pitch, yaw);
+  imu_.angular_velocity = {state_.roll_rate + rng_.normal(0.0, c.gyro_sigma),
+                           state_.pitch_rate + rng_.normal(0.0, c.gyro_sigma),
+                           truth.angular_speed + rng_.normal(0.0, c.gyro_sigma)};
+  // Specific force in the body frame: the planar acceleration (tangential, centripetal) plus
+  // gravity seen through the tilt, R(roll, pitch)^T (0, 0, g).
+  const double sr = std::sin(truth.roll), cr = std::cos(truth.roll);
+  const double sp = std::sin(truth.pitch), cp = std::cos(truth.pitch);
+  imu_.linear_acceleration = {
+      state_.linear_acceleration - kGravity * sp + rng_.normal(0.0, c.accel_sigma),
+      truth.linear_speed * truth.angular_speed + kGravity * sr * cp +
+          rng_.normal(0.0, c.accel_sigma),
+      kGravity * cr * cp + rng_.normal(0.0, c.accel_sigma)};
+  state_.bus.publish(kImuTopic, imu_);
+}
+
+}  // namespace dmsnav::sim

@@ -1,0 +1,69 @@
+#include <cmath>
+#include <limits>
+
+#include "sensors.hpp"
+
+namespace dmsnav::sim {
+namespace {
+
+/// The true world's LIDAR-visible static segments: walls plus box objects at least as tall as
+/// the beam plane (a lower object passes under the beams).
+std::vector<Segment> visibleSegments(const SimState& state) {
+  std::vector<Segment> out = wallSegments(state.world.map());
+  for (const ObjectConfig& o : state.config.objects) {
+    if (o.shape != ObjectShape::kBox || o.height < state.config.lidar.height) continue;
+    for (const Segment& s : boxSegments(o.center, o.size, o.yaw)) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+LidarSensor::LidarSensor(SimState& state)
+    : state_(state),
+      period_(Duration::fromHz(state.config.lidar.rate_hz)),
+      rng_(deriveSeed(state.config.seed, kSensorStream, 0)),
+      caster_(visibleSegments(state), state.config.lidar.beams) {
+  for (const ObjectConfig& o : state.config.objects) {
+    if (o.shape == ObjectShape::kDisc && o.height >= state.config.lidar.height) {
+      static_discs_.push_back({o.center, o.radius});
+    }
+  }
+  const LidarConfig& c = state.config.lidar;
+  scan_.header.frame_id = "base_scan";
+  scan_.angle_min = 0.0F;
+  scan_.angle_increment = static_cast<float>(caster_.angleIncrement());
+  scan_.angle_max = static_cast<float>(caster_.angleIncrement() * (c.beams - 1));
+  scan_.time_increment = 0.0F;  // the scan is taken at one instant
+  scan_.scan_time = static_cast<float>(period_.seconds());
+  scan_.range_min = static_cast<float>(c.range_min);
+  scan_.range_max = static_cast<float>(c.range_max);
+}
+
+void LidarSensor::tick(Time now) {
+  if (!state_.drivers[static_cast<std::size_t>(Driver::kLidar)].alive) return;
+  const LidarConfig& c = state_.config.lidar;
+  const Pose2D& pose = state_.truth.pose;
+  discs_ = static_discs_;
+  for (const PedestrianTruth& p : state_.truth.pedestrians) {
+    if (p.active) discs_.push_back({p.position, p.radius});
+  }
+  // Beams start at the base centre (base_scan coincides with base_footprint in x, y).
+  caster_.cast(pose.position(), pose.theta, c.range_max + 5.0 * c.noise_sigma, no_segments_,
+               discs_, ranges_);
+  scan_.header.stamp = now;
+  scan_.ranges.resize(ranges_.size());
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  for (std::size_t i = 0; i < ranges_.size(); ++i) {
+    if (!std::isfinite(ranges_[i])) {
+      scan_.ranges[i] = kInf;
+      continue;
+    }
+    const double r = ranges_[i] + rng_.normal(0.0, c.noise_sigma);
+    // REP 117: +inf for no return within range, -inf for a return too close to measure.
+    scan_.ranges[i] = r > c.range_max ? kInf : (r < c.range_min ? -kInf : static_cast<float>(r));
+  }
+  state_.bus.publish(kScanTopic, scan_);
+}
+
+}  // namespace dmsnav::sim

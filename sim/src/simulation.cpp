@@ -1,0 +1,123 @@
+#include "dmsnav/sim/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "dmsnav/core/error.hpp"
+#include "fault_injector.hpp"
+#include "physics.hpp"
+#include "sensors.hpp"
+#include "sim_state.hpp"
+
+namespace dmsnav::sim {
+namespace {
+
+void checkPositive(double value, const char* field) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw InputError("", 0, field, "a positive finite number", std::to_string(value));
+  }
+}
+
+void validate(const WorldConfig& c) {
+  checkPositive(c.robot.physics_rate_hz, "robot.physics_rate_hz");
+  checkPositive(c.robot.footprint_length_x, "robot.footprint_length_x");
+  checkPositive(c.robot.footprint_width_y, "robot.footprint_width_y");
+  checkPositive(c.lidar.rate_hz, "lidar.rate_hz");
+  checkPositive(c.imu.rate_hz, "imu.rate_hz");
+  checkPositive(c.odom.rate_hz, "odom.rate_hz");
+  checkPositive(c.bumper.rate_hz, "bumper.rate_hz");
+  checkPositive(c.battery.rate_hz, "battery.rate_hz");
+  checkPositive(c.lidar.range_max, "lidar.range_max");
+  if (c.lidar.beams <= 0) throw InputError("", 0, "lidar.beams", "a positive beam count");
+  for (std::size_t i = 0; i < c.pedestrians.size(); ++i) {
+    const PedestrianConfig& p = c.pedestrians[i];
+    const std::string field = "pedestrians[" + std::to_string(i) + "]";
+    if (p.model == PedestrianModel::kTrajectory ? p.trajectory.empty() : p.waypoints.empty()) {
+      throw InputError("", 0, field, "waypoints (or trajectory samples)", "none");
+    }
+  }
+}
+
+}  // namespace
+
+SimState::SimState(const WorldConfig& world_config, Bus& sim_bus)
+    : config(world_config),
+      bus(sim_bus),
+      world(config.map, config.objects),
+      pedestrians(config.pedestrians, config.seed, world),
+      cmd_sub(sim_bus.subscription<msg::Twist>(kCmdVelTopic, 1)) {
+  truth.pose = config.robot.start;
+  truth.battery_percentage = config.battery.initial;
+  truth.pedestrians = pedestrians.truth();
+  truth.min_pedestrian_distance = std::numeric_limits<double>::infinity();
+  const Box box = robotBox(truth.pose);
+  for (const PedestrianTruth& p : truth.pedestrians) {
+    if (!p.active) continue;
+    truth.min_pedestrian_distance = std::min(
+        truth.min_pedestrian_distance, std::max(pointBoxDistance(p.position, box) - p.radius, 0.0));
+  }
+}
+
+void SimState::publishEvent(const std::string& type,
+                            std::vector<std::pair<std::string, EventValue>> fields) const {
+  bus.publish(kEventsTopic, Event{bus.now(), type, std::move(fields)});
+}
+
+struct Simulation::Impl {
+  Impl(const WorldConfig& config, Bus& bus)
+      : state(config, bus),
+        faults(state),
+        physics(state, faults),
+        lidar(state),
+        imu(state),
+        odom(state),
+        bumper(state),
+        battery(state) {}
+
+  SimState state;
+  FaultInjector faults;
+  Physics physics;
+  LidarSensor lidar;
+  ImuSensor imu;
+  OdomSensor odom;
+  BumperSensor bumper;
+  BatterySensor battery;
+};
+
+Simulation::Simulation(const WorldConfig& config, Bus& bus, Executor& executor) {
+  validate(config);
+  impl_ = std::make_unique<Impl>(config, bus);
+  // Physics integrates (t - dt, t] and runs first, so sensors at t see the state at t.
+  executor.add(impl_->physics, -100, impl_->physics.period());
+  executor.add(impl_->lidar);
+  executor.add(impl_->imu);
+  executor.add(impl_->odom);
+  executor.add(impl_->bumper);
+  executor.add(impl_->battery);
+}
+
+Simulation::~Simulation() = default;
+
+const GroundTruth& Simulation::truth() const { return impl_->state.truth; }
+
+uint64_t Simulation::trajectoryHash() const { return impl_->state.hash; }
+
+std::vector<Polygon> Simulation::objectPolygons() const {
+  std::vector<Polygon> out;
+  for (const ObjectConfig& o : impl_->state.config.objects) {
+    if (o.shape == ObjectShape::kBox) {
+      out.push_back(transformPolygon(rectangleFootprint(o.size.x, o.size.y),
+                                     Pose2D{o.center.x, o.center.y, o.yaw}));
+    } else {
+      Polygon circle;
+      constexpr int kSides = 16;
+      for (int i = 0; i < kSides; ++i) {
+        circle.push_back(o.center + Vec2{o.radius, 0.0}.rotated(2.0 * kPi * i / kSides));
+      }
+      out.push_back(std::move(circle));
+    }
+  }
+  return out;
+}
+
+}  // namespace dmsnav::sim
