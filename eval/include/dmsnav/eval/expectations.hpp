@@ -1,0 +1,56 @@
+#pragma once
+/// SPEC 10.2 expectations, judged after an episode from its event log and ground truth. The
+/// runner collects EpisodeFacts while it steps; nothing here reads a system's internals.
+///
+/// Event vocabulary read here (any component may publish these on /dmsnav/events):
+///   fault                {target: lidar|imu|odom|planner|robot, kind}      (the simulator)
+///   navigation_cancelled                                                    (a supervisor)
+///   goal_refused         {reason}                                           (a supervisor)
+///   collision_marked                                                        (a supervisor)
+///   components_checked                                                      (a supervisor)
+/// See docs/eval_runner.md for what each expectation requires.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dmsnav/core/event.hpp"
+#include "dmsnav/eval/scenario.hpp"
+
+namespace dmsnav::eval {
+
+/// What the runner observed during one episode.
+struct EpisodeFacts {
+  bool has_goal{false};
+  bool goal_reached{false};
+  int collisions{0};
+  double path_length{0.0};  ///< m travelled (truth)
+  /// Path length (truth) when the first collision began; nothing without a collision.
+  std::optional<double> path_length_at_first_collision{};
+  double start_goal_distance{0.0};  ///< m, straight line, at t = 0 (truth)
+  double min_goal_distance{0.0};    ///< m, smallest straight-line distance to the goal (truth)
+  double min_battery{100.0};        ///< %, lowest level seen
+  /// The last time (s) each sensor ("lidar", "imu", "odom") published, if it ever did.
+  std::map<std::string, double> last_sensor_message{};
+  /// The first time (s) the planner was seen active after its latest deactivate fault.
+  std::optional<double> planner_active_after_fault{};
+  bool navigator_cancelled{false};  ///< the navigator reported a cancelled goal at some point
+  std::vector<Event> events{};
+};
+
+/// Known names: reach_goal, no_collision, restarted, navigation_cancelled,
+/// collision_marked_on_map, components_checked, resumed_after_collision, planner_restarted,
+/// goal_refused_for_battery, battery_never_empty.
+bool isKnownExpectation(const std::string& name);
+std::string knownExpectationList();
+/// The JSON key: the name, or `restarted:lidar` for one with an argument.
+std::string expectationKey(const Expectation& expectation);
+bool expectationHolds(const Expectation& expectation, const EpisodeFacts& facts);
+
+/// Metres the robot must travel after its first collision to count as having resumed.
+inline constexpr double kResumeDistance = 0.5;
+/// Metres of approach toward the goal that still count as "did not set off".
+inline constexpr double kSetOffDistance = 0.5;
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,70 @@
+#include "episode_observer.hpp"
+
+#include <algorithm>
+
+#include "dmsnav/core/messages.hpp"
+
+namespace dmsnav::eval {
+
+EpisodeObserver::EpisodeObserver(Bus& bus, const sim::Simulation& sim,
+                                 const std::optional<Pose2D>& goal)
+    : bus_(bus), sim_(sim), goal_(goal) {
+  bus_.subscribe<Event>(kEventsTopic, [this](const Event& e) { onEvent(e); });
+  bus_.subscribe<RejectedMessage>(Bus::kRejectedTopic, [this](const RejectedMessage& r) {
+    // A message the bus refused is part of the record (SPEC 14: a defined, logged handling).
+    facts_.events.push_back(Event{r.stamp, "rejected", {{"topic", r.topic}, {"reason", r.reason}}});
+  });
+  facts_.has_goal = goal_.has_value();
+  if (goal_) {
+    facts_.start_goal_distance = distance(sim_.truth().pose.position(), goal_->position());
+    facts_.min_goal_distance = facts_.start_goal_distance;
+  }
+  facts_.min_battery = sim_.truth().battery_percentage;
+}
+
+void EpisodeObserver::onEvent(const Event& event) {
+  facts_.events.push_back(event);
+  if (event.type == "fault" && event.text("target") == "planner") {
+    planner_fault_ = event.stamp;
+    facts_.planner_active_after_fault.reset();
+  }
+  if (event.type == "error_state") error_state_ = true;
+}
+
+void EpisodeObserver::pollPlanner(Time now) {
+  if (!planner_fault_ || facts_.planner_active_after_fault) return;
+  if (now <= *planner_fault_) return;
+  const auto state = bus_.call<msg::GetStateRequest, msg::GetStateResponse>(
+      "/planner_server/get_state", msg::GetStateRequest{});
+  if (state && state->state == msg::LifecycleState::kActive) {
+    facts_.planner_active_after_fault = now.seconds();
+  }
+}
+
+void EpisodeObserver::step(Time now, bool navigator_cancelled) {
+  const sim::GroundTruth& truth = sim_.truth();
+  if (truth.collisions > 0 && !facts_.path_length_at_first_collision) {
+    facts_.path_length_at_first_collision = truth.path_length;
+  }
+  facts_.collisions = truth.collisions;
+  facts_.path_length = truth.path_length;
+  facts_.min_battery = std::min(facts_.min_battery, truth.battery_percentage);
+  if (goal_) {
+    facts_.min_goal_distance =
+        std::min(facts_.min_goal_distance, distance(truth.pose.position(), goal_->position()));
+  }
+  facts_.navigator_cancelled = facts_.navigator_cancelled || navigator_cancelled;
+  pollPlanner(now);
+}
+
+EpisodeFacts EpisodeObserver::finish(bool goal_reached) {
+  facts_.goal_reached = goal_reached;
+  const std::pair<const char*, const char*> sensors[] = {
+      {"lidar", "/scan"}, {"imu", "/imu"}, {"odom", "/odom"}};
+  for (const auto& [sensor, topic] : sensors) {
+    if (const auto t = bus_.lastPublished(topic)) facts_.last_sensor_message[sensor] = t->seconds();
+  }
+  return facts_;
+}
+
+}  // namespace dmsnav::eval

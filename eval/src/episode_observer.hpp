@@ -1,0 +1,39 @@
+#pragma once
+// Watches one episode from outside the system under test: the event log (/dmsnav/events and
+// rejected messages), sensor liveness, the planner's lifecycle and ground truth. It fills the
+// EpisodeFacts that expectations are judged on. Private to eval.
+
+#include <optional>
+#include <string>
+
+#include "dmsnav/core/bus.hpp"
+#include "dmsnav/eval/expectations.hpp"
+#include "dmsnav/sim/simulation.hpp"
+
+namespace dmsnav::eval {
+
+class EpisodeObserver {
+ public:
+  EpisodeObserver(Bus& bus, const sim::Simulation& sim, const std::optional<Pose2D>& goal);
+  /// After every runner step.
+  void step(Time now, bool navigator_cancelled);
+  /// The facts at the end of the episode (sensor liveness read from the bus).
+  EpisodeFacts finish(bool goal_reached);
+  const std::vector<Event>& events() const { return facts_.events; }
+  bool errorStateDeclared() const { return error_state_; }
+  /// Battery level, lowest so far (%).
+  double minBattery() const { return facts_.min_battery; }
+
+ private:
+  void onEvent(const Event& event);
+  void pollPlanner(Time now);
+
+  Bus& bus_;
+  const sim::Simulation& sim_;
+  std::optional<Pose2D> goal_;
+  EpisodeFacts facts_{};
+  std::optional<Time> planner_fault_{};
+  bool error_state_{false};
+};
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,106 @@
+#include "replay_recorder.hpp"
+
+#include <cmath>
+
+namespace dmsnav::eval {
+namespace {
+
+// Costmap snapshots are the bulk of a replay: the local one at most once per second, the global
+// one (the whole map) at most every five seconds.
+constexpr double kLocalCostmapPeriod = 1.0;
+constexpr double kGlobalCostmapPeriod = 5.0;
+
+std::vector<Vec2> pathPoints(const msg::Path& path, const std::optional<Pose2D>& transform) {
+  std::vector<Vec2> out;
+  out.reserve(path.poses.size());
+  for (const auto& p : path.poses) {
+    const Vec2 v{p.pose.position.x, p.pose.position.y};
+    out.push_back(transform ? transform->transformPoint(v) : v);
+  }
+  return out;
+}
+
+}  // namespace
+
+ReplayRecorder::ReplayRecorder(Bus& bus, const sim::Simulation& sim, double frame_period_s)
+    : bus_(bus), sim_(sim), frame_period_(Duration::fromSeconds(frame_period_s)) {
+  // The scan callback runs inside the simulator's publish, so truth() is the pose the scan was
+  // taken from.
+  bus_.subscribe<msg::LaserScan>("/scan", [this](const msg::LaserScan& scan) {
+    const Pose2D pose = sim_.truth().pose;
+    scan_points_.clear();
+    for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+      const float r = scan.ranges[i];
+      if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
+      const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+      scan_points_.push_back(pose.transformPoint(Vec2{std::cos(a), std::sin(a)} * r));
+    }
+  });
+  bus_.subscribe<msg::Odometry>("/odom", [this](const msg::Odometry& odom) {
+    latest_odom_ = msg::toPose2D(odom.pose.pose);
+    truth_at_odom_ = sim_.truth().pose;
+  });
+}
+
+std::optional<Pose2D> ReplayRecorder::trueMapToOdom() const {
+  if (!latest_odom_ || !truth_at_odom_) return std::nullopt;
+  // map -> odom such that (map -> odom) * (odom -> base) = true (map -> base).
+  return truth_at_odom_->compose(latest_odom_->inverse());
+}
+
+void ReplayRecorder::step(Time now) {
+  maybeSnapshot(now, "/local_costmap/costmap", "local", last_local_, kLocalCostmapPeriod);
+  maybeSnapshot(now, "/global_costmap/costmap", "global", last_global_, kGlobalCostmapPeriod);
+  if (!next_frame_ || now >= *next_frame_) {
+    recordFrame(now);
+    next_frame_ = now + frame_period_;
+  }
+}
+
+void ReplayRecorder::recordFrame(Time now) {
+  const sim::GroundTruth& truth = sim_.truth();
+  ReplayFrame frame;
+  frame.t = now.seconds();
+  frame.robot = truth.pose;
+  frame.scan_points = scan_points_;
+  for (const auto& p : truth.pedestrians) frame.pedestrians.push_back(p.position);
+  if (const auto* plan = bus_.latest<msg::Path>("/plan")) {
+    frame.global_plan = pathPoints(*plan, std::nullopt);
+  }
+  if (const auto* local = bus_.latest<msg::Path>("/local_plan")) {
+    const bool in_odom = local->header.frame_id != "map";
+    frame.local_plan = pathPoints(*local, in_odom ? trueMapToOdom() : std::nullopt);
+  }
+  frame.local_costmap = latest_local_index_;
+  frames_.push_back(std::move(frame));
+}
+
+void ReplayRecorder::maybeSnapshot(Time now, const std::string& topic, const std::string& layer,
+                                   std::optional<Time>& last, double min_period_s) {
+  const auto published = bus_.lastPublished(topic);
+  if (!published) return;
+  if (last && (*published <= *last || (now - *last).seconds() < min_period_s)) return;
+  const msg::Costmap* costmap = bus_.latest<msg::Costmap>(topic);
+  if (costmap == nullptr) return;
+  CostmapSnapshot snapshot;
+  snapshot.t = now.seconds();
+  snapshot.layer = layer;
+  snapshot.info = costmap->metadata;
+  if (costmap->header.frame_id != "map") {
+    if (const auto transform = trueMapToOdom()) {
+      const Pose2D origin = transform->compose(msg::toPose2D(costmap->metadata.origin));
+      snapshot.info.origin = msg::toPose(origin);
+    }
+  }
+  snapshot.data = costmap->data;
+  costmaps_.push_back(std::move(snapshot));
+  if (layer == "local") latest_local_index_ = static_cast<int>(costmaps_.size()) - 1;
+  last = now;
+}
+
+void ReplayRecorder::finish(ReplayData& replay) {
+  replay.frames = std::move(frames_);
+  replay.costmaps = std::move(costmaps_);
+}
+
+}  // namespace dmsnav::eval

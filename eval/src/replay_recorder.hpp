@@ -1,0 +1,44 @@
+#pragma once
+// Records replay frames while an episode runs (RunOptions::record_replay). Everything is drawn
+// in the map frame with the TRUE robot pose: the replay shows what really happened, and what the
+// stack believed (plans, costmaps) placed by the true odom -> map transform. Private to eval.
+
+#include <optional>
+
+#include "dmsnav/core/bus.hpp"
+#include "dmsnav/core/messages.hpp"
+#include "dmsnav/eval/episode.hpp"
+#include "dmsnav/sim/simulation.hpp"
+
+namespace dmsnav::eval {
+
+class ReplayRecorder {
+ public:
+  /// Subscribes to /scan, /odom, /plan, /local_plan and the two costmaps.
+  ReplayRecorder(Bus& bus, const sim::Simulation& sim, double frame_period_s);
+  /// Called after every runner step; records a frame when one is due.
+  void step(Time now);
+  /// Moves the recorded frames and costmaps into `replay`.
+  void finish(ReplayData& replay);
+
+ private:
+  std::optional<Pose2D> trueMapToOdom() const;
+  void recordFrame(Time now);
+  void maybeSnapshot(Time now, const std::string& topic, const std::string& layer,
+                     std::optional<Time>& last, double min_period_s);
+
+  Bus& bus_;
+  const sim::Simulation& sim_;
+  Duration frame_period_;
+  std::optional<Time> next_frame_{};
+  std::vector<Vec2> scan_points_{};  ///< latest scan, map frame, placed with the true pose
+  std::optional<Pose2D> latest_odom_{};
+  std::optional<Pose2D> truth_at_odom_{};
+  std::optional<Time> last_local_{};
+  std::optional<Time> last_global_{};
+  std::vector<ReplayFrame> frames_{};
+  std::vector<CostmapSnapshot> costmaps_{};
+  int latest_local_index_{-1};
+};
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,228 @@
+#include "dmsnav/eval/result_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "dmsnav/core/error.hpp"
+
+namespace dmsnav::eval {
+namespace {
+
+using ordered_json = nlohmann::ordered_json;
+// Parsing works on ordered_json so the order of expectations and event fields survives.
+using json = nlohmann::ordered_json;
+
+// Six decimals: micrometres and microseconds. Rounding to the nearest double of k / 1e6 is
+// idempotent, so a result read back and written again gives the same text.
+double rounded(double value) { return std::round(value * 1e6) / 1e6; }
+
+ordered_json optionalNumber(const std::optional<double>& value) {
+  return value ? ordered_json(rounded(*value)) : ordered_json(nullptr);
+}
+
+ordered_json recoveriesJson(const std::map<std::string, int>& recoveries) {
+  // SPEC 11.1's order first, then any further behaviours alphabetically.
+  static constexpr const char* kFirst[] = {"spin", "backup", "wait", "clear_costmap"};
+  ordered_json out = ordered_json::object();
+  for (const char* key : kFirst) {
+    const auto it = recoveries.find(key);
+    out[key] = it == recoveries.end() ? 0 : it->second;
+  }
+  for (const auto& [key, count] : recoveries) {
+    if (!out.contains(key)) out[key] = count;
+  }
+  return out;
+}
+
+ordered_json metricsJson(const EpisodeMetrics& m) {
+  ordered_json out = ordered_json::object();
+  out["time_to_goal"] = optionalNumber(m.time_to_goal);
+  out["path_length"] = rounded(m.path_length);
+  out["min_pedestrian_distance"] = optionalNumber(m.min_pedestrian_distance);
+  out["collisions"] = m.collisions;
+  out["wait_ran"] = m.wait_ran;
+  out["recoveries"] = recoveriesJson(m.recoveries);
+  out["battery_end"] = rounded(m.battery_end);
+  out["sim_time"] = rounded(m.sim_time);
+  out["wall_time"] = rounded(m.wall_time);
+  out["supervisor_events"] = m.supervisor_events;
+  out["shortest_path_length"] = optionalNumber(m.shortest_path_length);
+  return out;
+}
+
+ordered_json eventJson(const Event& event) {
+  ordered_json out = ordered_json::object();
+  out["t"] = rounded(event.stamp.seconds());
+  out["type"] = event.type;
+  for (const auto& [key, value] : event.fields) {
+    if (key == "t" || key == "type") continue;  // reserved for the two fields above
+    std::visit(
+        [&](const auto& v) {
+          using V = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<V, double>) {
+            out[key] = rounded(v);
+          } else {
+            out[key] = v;
+          }
+        },
+        value);
+  }
+  return out;
+}
+
+std::string hashText(uint64_t hash) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(hash));
+  return buffer;
+}
+
+[[noreturn]] void malformed(const std::string& field, const std::string& expected,
+                            const json& found) {
+  std::string text = found.dump();
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  throw InputError("", 0, field, expected, text);
+}
+
+const json& member(const json& object, const std::string& key, const std::string& path) {
+  if (!object.is_object() || !object.contains(key)) malformed(path + key, "a value", nullptr);
+  return object.at(key);
+}
+
+double numberAt(const json& object, const std::string& key, const std::string& path) {
+  const json& v = member(object, key, path);
+  if (!v.is_number()) malformed(path + key, "a number", v);
+  return v.get<double>();
+}
+
+std::optional<double> optionalAt(const json& object, const std::string& key,
+                                 const std::string& path) {
+  if (!object.contains(key) || object.at(key).is_null()) return std::nullopt;
+  return numberAt(object, key, path);
+}
+
+std::string stringAt(const json& object, const std::string& key, const std::string& path) {
+  const json& v = member(object, key, path);
+  if (!v.is_string()) malformed(path + key, "a string", v);
+  return v.get<std::string>();
+}
+
+int intAt(const json& object, const std::string& key, const std::string& path) {
+  const json& v = member(object, key, path);
+  if (!v.is_number_integer()) malformed(path + key, "an integer", v);
+  return v.get<int>();
+}
+
+bool boolAt(const json& object, const std::string& key, const std::string& path) {
+  const json& v = member(object, key, path);
+  if (!v.is_boolean()) malformed(path + key, "true or false", v);
+  return v.get<bool>();
+}
+
+EpisodeMetrics metricsFromJson(const json& m) {
+  const std::string p = "metrics.";
+  EpisodeMetrics out;
+  out.time_to_goal = optionalAt(m, "time_to_goal", p);
+  out.path_length = numberAt(m, "path_length", p);
+  out.min_pedestrian_distance = optionalAt(m, "min_pedestrian_distance", p);
+  out.collisions = intAt(m, "collisions", p);
+  out.wait_ran = boolAt(m, "wait_ran", p);
+  const json& rec = member(m, "recoveries", p);
+  if (!rec.is_object()) malformed(p + "recoveries", "an object of counts", rec);
+  out.recoveries.clear();
+  for (const auto& [key, value] : rec.items())
+    out.recoveries[key] = intAt(rec, key, p + "recoveries.");
+  out.battery_end = numberAt(m, "battery_end", p);
+  out.sim_time = numberAt(m, "sim_time", p);
+  out.wall_time = numberAt(m, "wall_time", p);
+  if (m.contains("supervisor_events")) out.supervisor_events = intAt(m, "supervisor_events", p);
+  out.shortest_path_length = optionalAt(m, "shortest_path_length", p);
+  return out;
+}
+
+Event eventFromJson(const json& e, const std::string& path) {
+  if (!e.is_object()) malformed(path, "an event object", e);
+  Event out;
+  out.stamp = Time::fromSeconds(numberAt(e, "t", path + "."));
+  out.type = stringAt(e, "type", path + ".");
+  for (const auto& [key, value] : e.items()) {
+    if (key == "t" || key == "type") continue;
+    if (value.is_string()) {
+      out.fields.emplace_back(key, value.get<std::string>());
+    } else if (value.is_boolean()) {
+      out.fields.emplace_back(key, value.get<bool>());
+    } else if (value.is_number_integer()) {
+      out.fields.emplace_back(key, value.get<int64_t>());
+    } else if (value.is_number()) {
+      out.fields.emplace_back(key, value.get<double>());
+    } else {
+      malformed(path + "." + key, "a string, number or boolean", value);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json toJson(const EpisodeResult& result) {
+  ordered_json out = ordered_json::object();
+  out["scenario"] = result.scenario;
+  out["system"] = result.system;
+  out["seed"] = result.seed;
+  out["outcome"] = outcomeName(result.outcome);
+  ordered_json expectations = ordered_json::object();
+  for (const auto& [name, held] : result.expectations) expectations[name] = held;
+  out["expectations"] = expectations;
+  out["metrics"] = metricsJson(result.metrics);
+  ordered_json events = ordered_json::array();
+  for (const Event& e : result.events) events.push_back(eventJson(e));
+  out["events"] = events;
+  if (!result.error_message.empty()) out["error"] = result.error_message;
+  out["trajectory_hash"] = hashText(result.trajectory_hash);
+  return out;
+}
+
+EpisodeResult episodeFromJson(const nlohmann::json& j) {
+  return episodeFromJson(ordered_json::parse(j.dump()));
+}
+
+EpisodeResult episodeFromJson(const nlohmann::ordered_json& j) {
+  if (!j.is_object()) malformed("", "an episode object", j);
+  EpisodeResult out;
+  out.scenario = stringAt(j, "scenario", "");
+  out.system = stringAt(j, "system", "");
+  const json& seed = member(j, "seed", "");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<int64_t>() >= 0)) {
+    malformed("seed", "a non-negative integer", seed);
+  }
+  out.seed = seed.get<uint64_t>();
+  const std::string outcome = stringAt(j, "outcome", "");
+  const auto parsed = outcomeFromName(outcome);
+  if (!parsed) malformed("outcome", "an outcome name", j.at("outcome"));
+  out.outcome = *parsed;
+  const json& expectations = member(j, "expectations", "");
+  if (!expectations.is_object()) malformed("expectations", "an object", expectations);
+  for (const auto& [name, held] : expectations.items()) {
+    out.expectations.emplace_back(name, boolAt(expectations, name, "expectations."));
+  }
+  out.metrics = metricsFromJson(member(j, "metrics", ""));
+  const json& events = member(j, "events", "");
+  if (!events.is_array()) malformed("events", "a list", events);
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    out.events.push_back(eventFromJson(events[i], "events[" + std::to_string(i) + "]"));
+  }
+  if (j.contains("error")) out.error_message = stringAt(j, "error", "");
+  if (j.contains("trajectory_hash")) {
+    const std::string text = stringAt(j, "trajectory_hash", "");
+    try {
+      std::size_t used = 0;
+      out.trajectory_hash = std::stoull(text, &used, 16);
+      if (used != text.size()) throw std::invalid_argument("trailing characters");
+    } catch (const std::exception&) {
+      malformed("trajectory_hash", "16 hex digits", j.at("trajectory_hash"));
+    }
+  }
+  return out;
+}
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,216 @@
+#include "dmsnav/eval/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "dmsnav/core/error.hpp"
+#include "dmsnav/eval/expectations.hpp"
+#include "dmsnav/sim/simulation.hpp"
+#include "episode_observer.hpp"
+#include "episode_system.hpp"
+#include "grid_queries.hpp"
+#include "outcome_rules.hpp"
+#include "random_poses.hpp"
+#include "replay_recorder.hpp"
+#include "scenario_parts.hpp"
+
+namespace dmsnav::eval {
+namespace {
+
+/// The runner's step: the navigator's BT loop period (Nav2 bt_loop_duration 10 ms).
+constexpr Duration kStep = Duration::fromMilliseconds(10);
+/// `none` counts the goal reached when the true pose is within Nav2's default xy_goal_tolerance.
+constexpr double kOpenLoopGoalTolerance = 0.25;
+/// A navigator success counts as reaching the goal when the TRUE pose is within this distance:
+/// the goal checker's 0.25 m plus room for localization error.
+constexpr double kTrueGoalTolerance = 0.5;
+
+void checkSystemName(const std::string& system) {
+  std::string known;
+  for (const auto& s : knownSystems()) {
+    if (s == system) return;
+    known += (known.empty() ? "" : ", ") + s;
+  }
+  throw InputError("", 0, "system", "one of: " + known, "'" + system + "'");
+}
+
+std::unique_ptr<EpisodeSystem> makeSystem(const std::string& system, const Scenario& scenario,
+                                          Bus& bus, Executor& executor) {
+  if (system == "std") return makeStdSystem(scenario, bus, executor);
+  return makeNoneSystem(scenario, bus, executor);
+}
+
+void publishMapAndInitialPose(Bus& bus, const Scenario& scenario, const Pose2D& start) {
+  msg::OccupancyGrid map = scenario.world.map;
+  map.header.stamp = Time{};
+  map.header.frame_id = "map";
+  bus.publish("/map", map);  // once at t = 0; the bus keeps it as the latched latest value
+  msg::PoseStamped initial;
+  initial.header.frame_id = "map";
+  initial.pose = msg::toPose(start);
+  bus.publish("/initialpose", initial);
+}
+
+void maybeCrash(const Scenario& scenario, Time now) {
+  if (!scenario.crash_at || now.seconds() < *scenario.crash_at) return;
+  if (scenario.crash_kind == "abort") std::abort();  // test-only: proves crash isolation
+  throw std::runtime_error(
+      "debug crash requested by the scenario at t = " + std::to_string(*scenario.crash_at) + " s");
+}
+
+struct Progress {
+  EndReason reason{EndReason::kTimeLimit};
+  bool goal_reached{false};
+  std::optional<double> goal_time{};
+  Time end{};
+};
+
+std::optional<EndReason> checkEnd(const std::string& system, const EpisodeSystem& sys,
+                                  const Scenario& scenario, const sim::GroundTruth& truth,
+                                  const std::optional<Pose2D>& goal,
+                                  const EpisodeObserver& observer, Progress& progress, Time now) {
+  if (observer.errorStateDeclared()) return EndReason::kErrorState;
+  if (scenario.end_on_collision && truth.collisions > 0) return EndReason::kCollision;
+  const double to_goal = goal ? distance(truth.pose.position(), goal->position()) : 0.0;
+  const SystemStatus status = sys.status();
+  if (system == "none") {
+    if (goal && to_goal <= kOpenLoopGoalTolerance) {
+      progress.goal_reached = true;
+      progress.goal_time = now.seconds();
+      return EndReason::kGoalReached;
+    }
+    if (status == SystemStatus::kDone) return EndReason::kFinished;
+    return std::nullopt;
+  }
+  if (status == SystemStatus::kGoalReached) {
+    progress.goal_reached = goal && to_goal <= kTrueGoalTolerance;
+    if (progress.goal_reached) progress.goal_time = now.seconds();
+    return EndReason::kGoalReached;
+  }
+  if (status == SystemStatus::kAborted && sys.endsOnAbort()) return EndReason::kAborted;
+  return std::nullopt;
+}
+
+EpisodeMetrics metricsOf(const Scenario& scenario, const sim::Simulation& sim,
+                         const EpisodeSystem& sys, const Progress& progress,
+                         const EpisodePoses& poses, const std::vector<Event>& events) {
+  const sim::GroundTruth& truth = sim.truth();
+  EpisodeMetrics m;
+  m.time_to_goal = progress.goal_time;
+  m.path_length = truth.path_length;
+  if (!scenario.world.pedestrians.empty() && std::isfinite(truth.min_pedestrian_distance)) {
+    m.min_pedestrian_distance = truth.min_pedestrian_distance;
+  }
+  m.collisions = truth.collisions;
+  for (const auto& [name, count] : sys.recoveries()) m.recoveries[name] = count;
+  m.wait_ran = m.recoveries["wait"] > 0;
+  for (const Event& e : events) {
+    if (e.text("source") == "supervisor") ++m.supervisor_events;
+  }
+  m.battery_end = truth.battery_percentage;
+  m.sim_time = progress.end.seconds();
+  if (poses.goal) {
+    std::vector<Polygon> objects;
+    for (const auto& o : scenario.world.objects) objects.push_back(objectPolygon(o));
+    m.shortest_path_length =
+        shortestPathLength(GridView(scenario.world.map, objects), poses.start.position(),
+                           poses.goal->position(), passableClearance(scenario));
+  }
+  return m;
+}
+
+std::vector<std::pair<std::string, bool>> judge(const Scenario& scenario, const EpisodeFacts& facts,
+                                                bool& all_held, bool& reach_goal_expected) {
+  std::vector<std::pair<std::string, bool>> out;
+  all_held = true;
+  reach_goal_expected = false;
+  for (const Expectation& e : scenario.expectations) {
+    const bool held = expectationHolds(e, facts);
+    all_held = all_held && held;
+    reach_goal_expected = reach_goal_expected || e.name == "reach_goal";
+    out.emplace_back(expectationKey(e), held);
+  }
+  return out;
+}
+
+ReplayData replayHeader(const Scenario& scenario, const std::string& system, uint64_t seed,
+                        const sim::Simulation& sim, const EpisodePoses& poses) {
+  ReplayData replay;
+  replay.title = scenario.name + " (" + system + ", seed " + std::to_string(seed) + ")";
+  replay.map = scenario.world.map;
+  replay.footprint = rectangleFootprint(scenario.world.robot.footprint_length_x,
+                                        scenario.world.robot.footprint_width_y);
+  replay.objects = sim.objectPolygons();
+  for (const auto& p : scenario.world.pedestrians) replay.pedestrian_radii.push_back(p.radius);
+  replay.goal = poses.goal;
+  return replay;
+}
+
+}  // namespace
+
+std::vector<std::string> knownSystems() { return {"none", "std"}; }
+
+EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint64_t seed,
+                      const RunOptions& options) {
+  // Wall time brackets the whole episode and is never read inside it (determinism, SPEC 2.1).
+  const auto wall_start = std::chrono::steady_clock::now();
+  checkSystemName(system);
+  const EpisodePoses poses = resolvePoses(scenario, seed);
+  sim::WorldConfig world = scenario.world;
+  world.robot.start = poses.start;
+  world.seed = seed;
+
+  Bus bus;
+  Executor executor(bus);
+  sim::Simulation sim(world, bus, executor);
+  EpisodeObserver observer(bus, sim, poses.goal);
+  std::unique_ptr<EpisodeSystem> sys = makeSystem(system, scenario, bus, executor);
+  std::optional<ReplayRecorder> recorder;
+  if (options.record_replay) recorder.emplace(bus, sim, options.replay_frame_period);
+  publishMapAndInitialPose(bus, scenario, poses.start);
+  sys->start(poses.goal);
+
+  Progress progress;
+  const Time limit = Time::fromSeconds(scenario.time_limit);
+  Time now{};
+  if (recorder) recorder->step(now);
+  while (now < limit) {
+    now = std::min(now + kStep, limit);
+    executor.runUntil(now);
+    observer.step(now, sys->status() == SystemStatus::kCancelled);
+    if (recorder) recorder->step(now);
+    maybeCrash(scenario, now);
+    if (const auto reason =
+            checkEnd(system, *sys, scenario, sim.truth(), poses.goal, observer, progress, now)) {
+      progress.reason = *reason;
+      break;
+    }
+  }
+  progress.end = now;
+
+  EpisodeRun run;
+  EpisodeResult& result = run.result;
+  result.scenario = scenario.name;
+  result.system = system;
+  result.seed = seed;
+  const EpisodeFacts facts = observer.finish(progress.goal_reached);
+  bool all_held = true, reach_goal_expected = false;
+  result.expectations = judge(scenario, facts, all_held, reach_goal_expected);
+  result.outcome =
+      decideOutcome(progress.reason, reach_goal_expected, progress.goal_reached, all_held);
+  result.events = facts.events;
+  result.metrics = metricsOf(scenario, sim, *sys, progress, poses, result.events);
+  result.trajectory_hash = sim.trajectoryHash();
+  if (recorder) {
+    run.replay = replayHeader(scenario, system, seed, sim, poses);
+    recorder->finish(*run.replay);
+  }
+  result.metrics.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (run.replay) run.replay->result = result;
+  return run;
+}
+
+}  // namespace dmsnav::eval
