@@ -56,8 +56,8 @@ inline double pointBoxDistance(Vec2 p, const Box& box) {
 /// The point of the box nearest to `p` (p itself when inside).
 inline Vec2 nearestPointOnBox(Vec2 p, const Box& box) {
   const Vec2 l = box.toLocal(p);
-  return box.toWorld({std::clamp(l.x, -box.half_x, box.half_x),
-                      std::clamp(l.y, -box.half_y, box.half_y)});
+  return box.toWorld(
+      {std::clamp(l.x, -box.half_x, box.half_x), std::clamp(l.y, -box.half_y, box.half_y)});
 }
 
 /// True when the projections of a and b on every edge normal overlap (separating axis theorem).

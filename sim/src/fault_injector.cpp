@@ -98,8 +98,7 @@ void FaultInjector::fire(const FaultConfig& fault) {
   } else if (fault.kind == FaultKind::kDeactivate) {
     // The hook the navigation stack honours: its planner server's lifecycle service.
     const auto response = state_.bus.call<msg::ChangeStateRequest, msg::ChangeStateResponse>(
-        kPlannerChangeStateService,
-        msg::ChangeStateRequest{msg::LifecycleTransition::kDeactivate});
+        kPlannerChangeStateService, msg::ChangeStateRequest{msg::LifecycleTransition::kDeactivate});
     state_.publishEvent(kFaultEvent, {{"target", target},
                                       {"kind", std::string("deactivate")},
                                       {"service_available", response.has_value()},

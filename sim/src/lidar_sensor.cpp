@@ -49,8 +49,8 @@ void LidarSensor::tick(Time now) {
     if (p.active) discs_.push_back({p.position, p.radius});
   }
   // Beams start at the base centre (base_scan coincides with base_footprint in x, y).
-  caster_.cast(pose.position(), pose.theta, c.range_max + 5.0 * c.noise_sigma, no_segments_,
-               discs_, ranges_);
+  caster_.cast(pose.position(), pose.theta, c.range_max + 5.0 * c.noise_sigma, no_segments_, discs_,
+               ranges_);
   scan_.header.stamp = now;
   scan_.ranges.resize(ranges_.size());
   constexpr float kInf = std::numeric_limits<float>::infinity();

@@ -57,7 +57,9 @@ Pose2D integrateDiffDrive(const Pose2D& pose, double v, double w, double dt) {
 }
 
 Physics::Physics(SimState& state, FaultInjector& faults)
-    : state_(state), faults_(faults), period_(Duration::fromHz(state.config.robot.physics_rate_hz)) {}
+    : state_(state),
+      faults_(faults),
+      period_(Duration::fromHz(state.config.robot.physics_rate_hz)) {}
 
 void Physics::tick(Time now) {
   const double dt = period_.seconds();
@@ -158,8 +160,8 @@ void Physics::updateContact(ContactKind blocked_by) {
   }
   if (now != ContactKind::kNone && truth.contact == ContactKind::kNone) {
     ++truth.collisions;
-    state_.publishEvent(kContactEvent, {{"phase", std::string("start")},
-                                        {"with", std::string(contactName(now))}});
+    state_.publishEvent(kContactEvent,
+                        {{"phase", std::string("start")}, {"with", std::string(contactName(now))}});
   } else if (now == ContactKind::kNone && truth.contact != ContactKind::kNone) {
     state_.publishEvent(kContactEvent, {{"phase", std::string("end")},
                                         {"with", std::string(contactName(truth.contact))}});
@@ -170,8 +172,9 @@ void Physics::updateContact(ContactKind blocked_by) {
   if (now != ContactKind::kNone) {
     const BumperConfig& b = state_.config.bumper;
     const double front = state_.config.robot.footprint_length_x / 2.0;
-    const Box plate = Box::inFrame(truth.pose, {front - b.size_x / 2.0 + kContactDistance / 2.0, 0.0},
-                                   (b.size_x + kContactDistance) / 2.0, b.size_y / 2.0);
+    const Box plate =
+        Box::inFrame(truth.pose, {front - b.size_x / 2.0 + kContactDistance / 2.0, 0.0},
+                     (b.size_x + kContactDistance) / 2.0, b.size_y / 2.0);
     bool pressed = state_.world.staticProximity(plate, 1e-9).distance <= 0.0;
     for (const PedestrianTruth& p : truth.pedestrians) {
       pressed = pressed || (p.active && pointBoxDistance(p.position, plate) <= p.radius);

@@ -88,8 +88,7 @@ RayCaster::RayCaster(std::vector<Segment> static_segments, int beams)
 
 double RayCaster::angleIncrement() const { return kTwoPi / static_cast<double>(cos_.size()); }
 
-void RayCaster::beamRange(double lo, double span, double start_angle, int& first,
-                          int& last) const {
+void RayCaster::beamRange(double lo, double span, double start_angle, int& first, int& last) const {
   const double inc = angleIncrement();
   double rel = lo - start_angle;
   rel -= kTwoPi * std::floor(rel / kTwoPi);

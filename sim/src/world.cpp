@@ -85,7 +85,8 @@ void World::buildDistanceField() {
     for (std::size_t y = 0; y < h; ++y) grid[y * w + x] = d[y];
   }
   for (std::size_t y = 0; y < h; ++y) {  // rows
-    f.assign(grid.begin() + static_cast<long>(y * w), grid.begin() + static_cast<long>((y + 1) * w));
+    f.assign(grid.begin() + static_cast<long>(y * w),
+             grid.begin() + static_cast<long>((y + 1) * w));
     d.assign(w, 0.0);
     distanceTransform1d(f, d, v, z);
     for (std::size_t x = 0; x < w; ++x) grid[y * w + x] = d[x];
@@ -117,10 +118,15 @@ double World::wallProximity(const Box& box, double care) const {
   }
   const Vec2 half = box.aabbHalf();
   const double reach_x = half.x + care + resolution_, reach_y = half.y + care + resolution_;
-  const int x0 = std::max(0, static_cast<int>(std::floor((box.center.x - reach_x - origin_.x) / resolution_)));
-  const int x1 = std::min(width_ - 1, static_cast<int>(std::floor((box.center.x + reach_x - origin_.x) / resolution_)));
-  const int y0 = std::max(0, static_cast<int>(std::floor((box.center.y - reach_y - origin_.y) / resolution_)));
-  const int y1 = std::min(height_ - 1, static_cast<int>(std::floor((box.center.y + reach_y - origin_.y) / resolution_)));
+  const int x0 =
+      std::max(0, static_cast<int>(std::floor((box.center.x - reach_x - origin_.x) / resolution_)));
+  const int x1 = std::min(
+      width_ - 1, static_cast<int>(std::floor((box.center.x + reach_x - origin_.x) / resolution_)));
+  const int y0 =
+      std::max(0, static_cast<int>(std::floor((box.center.y - reach_y - origin_.y) / resolution_)));
+  const int y1 =
+      std::min(height_ - 1,
+               static_cast<int>(std::floor((box.center.y + reach_y - origin_.y) / resolution_)));
   double best = std::max(care, 0.0) + resolution_;  // nothing nearer than this in the window
   const double half_cell = resolution_ / 2.0;
   const double cell_radius = resolution_ * 0.7072;
@@ -138,15 +144,16 @@ double World::wallProximity(const Box& box, double care) const {
 
 double World::objectDistance(std::size_t i, const Box& box) const {
   const ObjectConfig& o = objects_[i];
-  if (o.shape == ObjectShape::kDisc) return std::max(pointBoxDistance(o.center, box) - o.radius, 0.0);
+  if (o.shape == ObjectShape::kDisc)
+    return std::max(pointBoxDistance(o.center, box) - o.radius, 0.0);
   return boxDistance(box, object_boxes_[i]);
 }
 
 Proximity World::staticProximity(const Box& box, double care) const {
   Proximity out{wallProximity(box, care), ContactKind::kWall};
   for (std::size_t i = 0; i < objects_.size(); ++i) {
-    const double bound = distance(box.center, object_boxes_[i].center) - box.radius() -
-                         object_boxes_[i].radius();
+    const double bound =
+        distance(box.center, object_boxes_[i].center) - box.radius() - object_boxes_[i].radius();
     if (bound >= std::min(care, out.distance)) continue;
     const double d = objectDistance(i, box);
     if (d < out.distance) out = {d, ContactKind::kObject};
