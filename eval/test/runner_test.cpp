@@ -1,0 +1,187 @@
+#include "dmsnav/eval/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "dmsnav/core/error.hpp"
+#include "random_poses.hpp"
+
+namespace dmsnav::eval {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kData = DMSNAV_TEST_DATA_DIR;
+
+// The 4 x 3 m test room: outer wall one cell (0.1 m) thick, an inner wall at x in [2.0, 2.2]
+// from y = 0 up to y = 2.0.
+Scenario room(const std::string& extra, const std::string& start = "[0.6, 0.6, 0.0]") {
+  const std::string text =
+      "name: room\nmap: room.yaml\nrobot: {preset: turtlebot3_waffle_pi, start: " + start + "}\n" +
+      extra;
+  return loadScenarioYaml(loadYamlString(text, (kData / "inline.yaml").string()),
+                          kData / "inline.yaml");
+}
+
+bool expectation(const EpisodeResult& r, const std::string& key) {
+  for (const auto& [name, held] : r.expectations) {
+    if (name == key) return held;
+  }
+  ADD_FAILURE() << "no expectation " << key;
+  return false;
+}
+
+bool hasEvent(const EpisodeResult& r, const std::string& type) {
+  for (const auto& e : r.events) {
+    if (e.type == type) return true;
+  }
+  return false;
+}
+
+TEST(Runner, NoneDrivesTheSegmentsOpenLoopAndStops) {
+  const Scenario s = room("time_limit: 30\ndrive: [{until: 5.0, v: 0.2, w: 0.0}]\n");
+  const EpisodeRun run = runEpisode(s, "none", 1);
+  const EpisodeResult& r = run.result;
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);  // only no_collision expected, and it held
+  EXPECT_NEAR(r.metrics.sim_time, 5.0, 1e-9) << "ends with the last segment";
+  EXPECT_NEAR(r.metrics.path_length, 1.0, 0.05);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_FALSE(r.metrics.time_to_goal.has_value());
+  EXPECT_FALSE(r.metrics.min_pedestrian_distance.has_value()) << "no pedestrians";
+  EXPECT_FALSE(run.replay.has_value());
+  EXPECT_NE(r.trajectory_hash, 0U);
+  EXPECT_GE(r.metrics.wall_time, 0.0);
+}
+
+TEST(Runner, OpenLoopReachesTheGoalWithinTolerance) {
+  const Scenario s = room("goal: [1.6, 0.6, 0.0]\ndrive: [{until: 10.0, v: 0.25}]\n");
+  const EpisodeResult r = runEpisode(s, "none", 1).result;
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  ASSERT_TRUE(r.metrics.time_to_goal.has_value());
+  // 0.75 m at 0.25 m/s is 3 s; the episode ends 0.25 m early (goal tolerance).
+  EXPECT_NEAR(*r.metrics.time_to_goal, 3.0, 0.2);
+  EXPECT_TRUE(expectation(r, "reach_goal"));
+  ASSERT_TRUE(r.metrics.shortest_path_length.has_value());
+  EXPECT_NEAR(*r.metrics.shortest_path_length, 1.0, 0.02);
+}
+
+TEST(Runner, CollisionEndsTheEpisodeWhenAsked) {
+  const Scenario s = room("drive: [{until: 20.0, v: 0.25}]\n", "[1.5, 1.0, 0.0]");
+  const EpisodeResult r = runEpisode(s, "none", 3).result;  // straight into the inner wall
+  EXPECT_EQ(r.outcome, Outcome::kCollision);
+  EXPECT_GE(r.metrics.collisions, 1);
+  EXPECT_LT(r.metrics.sim_time, 5.0);
+  EXPECT_TRUE(hasEvent(r, "contact"));
+}
+
+TEST(Runner, CollisionWithoutEndOnCollisionRunsOnAndFailsNoCollision) {
+  const Scenario s =
+      room("end_on_collision: false\ndrive: [{until: 6.0, v: 0.25}]\n", "[1.5, 1.0, 0.0]");
+  const EpisodeResult r = runEpisode(s, "none", 3).result;
+  EXPECT_EQ(r.outcome, Outcome::kFailed);
+  EXPECT_NEAR(r.metrics.sim_time, 6.0, 1e-9);
+  EXPECT_FALSE(expectation(r, "no_collision"));
+  EXPECT_LT(r.metrics.path_length, 0.6) << "the wall stops the robot";
+}
+
+TEST(Runner, TimeoutWhenTheGoalIsNotReached) {
+  const Scenario s = room("goal: [3.4, 2.6, 0.0]\ntime_limit: 2.0\n");
+  const EpisodeResult r = runEpisode(s, "none", 1).result;
+  EXPECT_EQ(r.outcome, Outcome::kTimeout);
+  EXPECT_NEAR(r.metrics.sim_time, 2.0, 1e-9);
+  EXPECT_FALSE(r.metrics.time_to_goal.has_value());
+  // Around the inner wall: up past y = 2.0 and down again, longer than the straight line.
+  ASSERT_TRUE(r.metrics.shortest_path_length.has_value());
+  EXPECT_GT(*r.metrics.shortest_path_length, distance({0.6, 0.6}, {3.4, 2.6}) + 0.1);
+}
+
+TEST(Runner, FaultIsLoggedAndAnUnrestartedSensorFailsItsExpectation) {
+  const Scenario s = room(
+      "time_limit: 3.0\nfaults:\n  - {target: lidar, at: {time: 1.0}, kind: dropout}\n"
+      "expect: [restarted: lidar, no_collision]\n");
+  const EpisodeResult r = runEpisode(s, "none", 1).result;
+  EXPECT_TRUE(hasEvent(r, "fault"));
+  EXPECT_FALSE(expectation(r, "restarted:lidar")) << "nobody restarts it under 'none'";
+  EXPECT_TRUE(expectation(r, "no_collision"));
+  EXPECT_EQ(r.outcome, Outcome::kFailed);
+}
+
+TEST(Runner, RandomPosesAreFreeFarApartAndSeeded) {
+  const Scenario s =
+      room("goal: random\nrandom_poses: {clearance: 0.3, min_distance: 2.0}\n", "random");
+  const EpisodePoses a = resolvePoses(s, 11);
+  const EpisodePoses b = resolvePoses(s, 11);
+  EXPECT_EQ(a.start, b.start);
+  ASSERT_TRUE(a.goal && b.goal);
+  EXPECT_EQ(*a.goal, *b.goal);
+  bool some_differ = false;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const EpisodePoses p = resolvePoses(s, seed);
+    ASSERT_TRUE(p.goal.has_value());
+    EXPECT_GE(distance(p.start.position(), p.goal->position()), 2.0);
+    // clearance 0.3 m from the walls: inside [0.4, 3.6] x [0.4, 2.6] and off the inner wall.
+    for (const Pose2D& q : {p.start, *p.goal}) {
+      EXPECT_GE(q.x, 0.35);
+      EXPECT_LE(q.x, 3.65);
+      EXPECT_GE(q.y, 0.35);
+      EXPECT_LE(q.y, 2.65);
+      EXPECT_FALSE(q.x > 1.7 && q.x < 2.5 && q.y < 2.3) << q.x << " " << q.y;
+    }
+    some_differ = some_differ || !(p.start == a.start);
+  }
+  EXPECT_TRUE(some_differ);
+}
+
+TEST(Runner, ImpossibleRandomGoalIsInputError) {
+  const Scenario s = room("goal: random\nrandom_poses: {min_distance: 50.0}\n");
+  EXPECT_THROW(runEpisode(s, "none", 1), InputError);
+}
+
+TEST(Runner, UnknownSystemIsInputError) {
+  const Scenario s = room("");
+  try {
+    runEpisode(s, "magic", 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "system");
+    EXPECT_NE(std::string(e.what()).find("none"), std::string::npos);
+  }
+}
+
+TEST(Runner, DebugCrashThrowsAtTheRequestedTime) {
+  const Scenario s = room("debug: {crash_at: 0.5, crash: throw}\n");
+  EXPECT_THROW(runEpisode(s, "none", 1), std::runtime_error);
+}
+
+TEST(Runner, DebugAbortKillsTheProcess) {
+  const Scenario s = room("debug: {crash_at: 0.2, crash: abort}\n");
+  EXPECT_DEATH(runEpisode(s, "none", 1), "");
+}
+
+TEST(Runner, ReplayRecordsFramesWithScanPointsInTheMapFrame) {
+  const Scenario s = room("time_limit: 30\ndrive: [{until: 2.0, v: 0.2}]\n");
+  RunOptions options;
+  options.record_replay = true;
+  options.replay_frame_period = 0.5;
+  const EpisodeRun run = runEpisode(s, "none", 1, options);
+  ASSERT_TRUE(run.replay.has_value());
+  const ReplayData& replay = *run.replay;
+  EXPECT_EQ(replay.frames.size(), 5U);  // t = 0, 0.5, 1.0, 1.5, 2.0
+  EXPECT_EQ(replay.map.info.width, 40U);
+  EXPECT_EQ(replay.footprint.size(), 4U);
+  EXPECT_EQ(replay.result.scenario, "room");
+  const ReplayFrame& last = replay.frames.back();
+  EXPECT_NEAR(last.t, 2.0, 1e-9);
+  EXPECT_GT(last.robot.x, 0.8);
+  ASSERT_FALSE(last.scan_points.empty());
+  // Every LIDAR hit lies on a wall of the room (within noise and a cell).
+  for (const Vec2& p : last.scan_points) {
+    const bool on_outer = p.x < 0.15 || p.x > 3.85 || p.y < 0.15 || p.y > 2.85;
+    const bool on_inner = p.x > 1.95 && p.x < 2.25 && p.y < 2.05;
+    EXPECT_TRUE(on_outer || on_inner) << p.x << ", " << p.y;
+  }
+}
+
+}  // namespace
+}  // namespace dmsnav::eval

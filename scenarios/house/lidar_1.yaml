@@ -1,0 +1,9 @@
+# Thesis Table 5, lidar_1: the robot stands in the corridor and its lidar driver dies 2 s in.
+# Success: the lidar driver is restarted (it publishes again).
+name: lidar_1
+map: ../../worlds/house.yaml
+robot: {preset: turtlebot3_waffle_pi, start: [7.5, 5.0, 0.0]}
+time_limit: 20
+faults:
+  - {target: lidar, at: {time: 2.0}, kind: dropout, restarts_needed: 1}
+expect: [restarted: lidar]
