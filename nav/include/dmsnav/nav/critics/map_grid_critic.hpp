@@ -1,0 +1,51 @@
+#pragma once
+/// dwb_critics::MapGridCritic and its four children. A grid over the local costmap holds, for
+/// every cell, the distance in cells to the nearest target cell, spread by brushfire order
+/// around obstacles (lethal, inscribed and unknown cells are obstacles; cells never reached are
+/// unreachable). Scoring looks poses up in it; with stop_on_failure (DWB's default) any pose on
+/// an obstacle or unreachable cell makes the trajectory illegal; aggregation "last" scores the
+/// last pose.
+///   PathDist:  targets are the plan's cells (plan interpolated to the costmap resolution).
+///   GoalDist:  the target is the last plan pose inside the costmap (the local goal).
+///   PathAlign: PathDist scored at a point forward_point_distance ahead of each pose; off
+///              (scale 0) within forward_point_distance of the goal.
+///   GoalAlign: GoalDist with every plan pose projected forward_point_distance along its yaw,
+///              scored at the forward point; off near the goal like PathAlign.
+
+#include <vector>
+
+#include "dmsnav/nav/critics/trajectory_critic.hpp"
+
+namespace dmsnav::nav {
+
+class MapGridCritic : public TrajectoryCritic {
+ public:
+  enum class Kind { kPathDist, kGoalDist, kPathAlign, kGoalAlign };
+  MapGridCritic(const CriticParams& params, Kind kind);
+  double scale() const override { return zero_scale_ ? 0.0 : TrajectoryCritic::scale(); }
+  bool prepare(const CriticData& data) override;
+  std::optional<double> score(const Trajectory2D& trajectory) override;
+  /// The grid value at a cell (tests).
+  double valueAt(Cell cell) const;
+  double obstacleScore() const { return obstacle_score_; }
+  double unreachableScore() const { return unreachable_score_; }
+
+ private:
+  void resetGrid();
+  void propagate(std::vector<Cell> seeds);
+  std::optional<double> scorePose(const Pose2D& pose) const;
+  Kind kind_;
+  std::string aggregation_;
+  double forward_point_distance_{0.325};
+  bool zero_scale_{false};
+  const Costmap2D* costmap_{nullptr};
+  std::vector<double> values_;
+  double obstacle_score_{0.0};
+  double unreachable_score_{0.0};
+};
+
+/// nav_2d_utils::adjustPlanResolution: inserts points so that no two are farther apart than
+/// `resolution`.
+std::vector<Pose2D> adjustPlanResolution(const std::vector<Pose2D>& plan, double resolution);
+
+}  // namespace dmsnav::nav

@@ -1,0 +1,65 @@
+#pragma once
+/// A DWB-equivalent local planner (dwb_core::DWBLocalPlanner with dwb_plugins'
+/// StandardTrajectoryGenerator and XYThetaIterator): every cycle it prunes and transforms the
+/// global plan into the local costmap, samples velocities in the dynamic window reachable within
+/// one control period (vx_samples x vy_samples x vtheta_samples, plus an exact zero where the
+/// window crosses it), simulates each for sim_time at the acceleration limits, scores it with the
+/// critics in list order (sum of scale * score, short-circuited once worse than the best) and
+/// commands the best one's velocity. No legal trajectory is a failure (DWB's
+/// NoLegalTrajectoriesException).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dmsnav/nav/critics/trajectory_critic.hpp"
+#include "dmsnav/nav/nav_params.hpp"
+
+namespace dmsnav::nav {
+
+/// Why a cycle produced no command.
+enum class ControlError { kNone, kEmptyPlan, kNoLegalTrajectory };
+
+struct ControlResult {
+  std::optional<Pose2D> cmd_vel{};  ///< x, y, theta velocities (base frame)
+  Trajectory2D best{};              ///< the chosen trajectory (the local plan)
+  ControlError error{ControlError::kNone};
+  int legal{0};
+  int illegal{0};
+};
+
+class DwbController {
+ public:
+  /// `control_period_s`: 1 / controller_frequency (DWB's sim_period for the dynamic window).
+  DwbController(const DwbParams& params, double control_period_s);
+  /// A new global plan (in the frame `plan_to_costmap` below maps from); resets every critic.
+  void setPlan(const std::vector<Pose2D>& plan);
+  /// One cycle. `pose` and the costmap are in the local frame; `plan_to_local` maps plan poses
+  /// into it (map -> odom).
+  ControlResult computeVelocityCommands(const Costmap2D& costmap, const Pose2D& pose,
+                                        const Pose2D& velocity, const Pose2D& plan_to_local,
+                                        Time now);
+  /// The plan poses kept after pruning (plan frame).
+  const std::vector<Pose2D>& plan() const { return plan_; }
+  /// The last transformed plan (local frame), for /local_plan-style debugging.
+  const std::vector<Pose2D>& transformedPlan() const { return transformed_; }
+  const std::vector<std::unique_ptr<TrajectoryCritic>>& critics() const { return critics_; }
+
+  /// The velocity samples of one cycle (XYThetaIterator), valid speeds only.
+  std::vector<Pose2D> velocitySamples(const Pose2D& current) const;
+  /// StandardTrajectoryGenerator::generateTrajectory.
+  Trajectory2D generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
+                                  const Pose2D& cmd) const;
+
+ private:
+  bool transformPlan(const Costmap2D& costmap, const Pose2D& pose, const Pose2D& plan_to_local);
+  bool isValidSpeed(double x, double y, double theta) const;
+  DwbParams params_;
+  double period_s_;
+  std::vector<Pose2D> plan_;
+  std::vector<Pose2D> transformed_;
+  std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
+};
+
+}  // namespace dmsnav::nav

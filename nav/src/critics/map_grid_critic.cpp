@@ -1,0 +1,173 @@
+#include "dmsnav/nav/critics/map_grid_critic.hpp"
+
+#include <cmath>
+#include <queue>
+
+namespace dmsnav::nav {
+
+namespace {
+
+Pose2D forwardPose(const Pose2D& p, double d) {
+  return {p.x + d * std::cos(p.theta), p.y + d * std::sin(p.theta), p.theta};
+}
+
+bool isObstacleCost(uint8_t c) {
+  return c == msg::kLethalObstacle || c == msg::kInscribedInflatedObstacle ||
+         c == msg::kNoInformation;
+}
+
+}  // namespace
+
+std::vector<Pose2D> adjustPlanResolution(const std::vector<Pose2D>& plan, double resolution) {
+  std::vector<Pose2D> out;
+  if (plan.empty()) return out;
+  out.push_back(plan.front());
+  const double min_sq = resolution * resolution;
+  for (std::size_t i = 1; i < plan.size(); ++i) {
+    const Pose2D& a = out.back();
+    const Pose2D& b = plan[i];
+    const double sq = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+    if (sq > min_sq) {
+      const int steps = static_cast<int>(std::ceil(std::sqrt(sq) / resolution));
+      const Pose2D start = a;
+      for (int k = 1; k < steps; ++k) {
+        const double t = static_cast<double>(k) / steps;
+        out.push_back({start.x + (b.x - start.x) * t, start.y + (b.y - start.y) * t, start.theta});
+      }
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+MapGridCritic::MapGridCritic(const CriticParams& params, Kind kind)
+    : TrajectoryCritic(params), kind_(kind), aggregation_(params.aggregation_type) {
+  if (auto it = params.values.find("forward_point_distance"); it != params.values.end()) {
+    forward_point_distance_ = it->second;
+  }
+}
+
+void MapGridCritic::resetGrid() {
+  const std::size_t n = static_cast<std::size_t>(costmap_->sizeX()) * costmap_->sizeY();
+  obstacle_score_ = static_cast<double>(n);
+  unreachable_score_ = obstacle_score_ + 1.0;
+  values_.assign(n, unreachable_score_);
+}
+
+void MapGridCritic::propagate(std::vector<Cell> seeds) {
+  // costmap_queue order: cells by their Euclidean distance to the seed they came from.
+  struct Item {
+    int64_t sq{0};
+    int x{0};
+    int y{0};
+    int sx{0};
+    int sy{0};
+    bool operator>(const Item& o) const { return sq > o.sq; }
+  };
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  std::vector<uint8_t> seen(values_.size(), 0);
+  for (const auto& s : seeds) open.push({0, s.x, s.y, s.x, s.y});
+  const int sx = costmap_->sizeX();
+  const int sy = costmap_->sizeY();
+  while (!open.empty()) {
+    const Item it = open.top();
+    open.pop();
+    const std::size_t idx = costmap_->index(it.x, it.y);
+    if (seen[idx]) continue;
+    seen[idx] = 1;
+    if (isObstacleCost(costmap_->cost(it.x, it.y))) {
+      values_[idx] = obstacle_score_;  // MapGridQueue::validCellToQueue marks obstacles
+      continue;
+    }
+    // propagateManhattanDistances: queued by Euclidean distance, valued by Manhattan distance.
+    values_[idx] = std::abs(it.x - it.sx) + std::abs(it.y - it.sy);
+    const int nbs[4][2] = {{it.x - 1, it.y}, {it.x + 1, it.y}, {it.x, it.y - 1}, {it.x, it.y + 1}};
+    for (const auto& nb : nbs) {
+      if (nb[0] < 0 || nb[1] < 0 || nb[0] >= sx || nb[1] >= sy) continue;
+      if (seen[costmap_->index(nb[0], nb[1])]) continue;
+      const int64_t dx = nb[0] - it.sx;
+      const int64_t dy = nb[1] - it.sy;
+      open.push({dx * dx + dy * dy, nb[0], nb[1], it.sx, it.sy});
+    }
+  }
+}
+
+bool MapGridCritic::prepare(const CriticData& data) {
+  costmap_ = data.costmap;
+  zero_scale_ = false;
+  if (kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign) {
+    const double dx = data.pose.x - data.goal.x;
+    const double dy = data.pose.y - data.goal.y;
+    if (dx * dx + dy * dy <= forward_point_distance_ * forward_point_distance_) {
+      // "once we are close to goal, trying to keep the nose close to anything destabilizes"
+      zero_scale_ = true;
+      return true;
+    }
+  }
+  resetGrid();
+  std::vector<Pose2D> plan = *data.plan;
+  if (kind_ == Kind::kGoalAlign) {
+    for (auto& p : plan) p = forwardPose(p, forward_point_distance_);
+  }
+  const std::vector<Pose2D> adjusted = adjustPlanResolution(plan, costmap_->resolution());
+  std::vector<Cell> seeds;
+  bool started = false;
+  if (kind_ == Kind::kPathDist || kind_ == Kind::kPathAlign) {
+    for (const auto& p : adjusted) {
+      const auto c = costmap_->worldToMap(p.position());
+      if (c && costmap_->cost(c->x, c->y) != msg::kNoInformation) {
+        seeds.push_back(*c);
+        started = true;
+      } else if (started) {
+        break;
+      }
+    }
+  } else {
+    std::optional<Cell> last;
+    for (const auto& p : adjusted) {
+      const auto c = costmap_->worldToMap(p.position());
+      if (c) {
+        last = c;
+        started = true;
+      } else if (started) {
+        break;
+      }
+    }
+    if (last) seeds.push_back(*last);
+  }
+  if (!started) return false;
+  for (const auto& s : seeds) values_[costmap_->index(s.x, s.y)] = 0.0;
+  propagate(std::move(seeds));
+  return true;
+}
+
+double MapGridCritic::valueAt(Cell cell) const { return values_[costmap_->index(cell.x, cell.y)]; }
+
+std::optional<double> MapGridCritic::scorePose(const Pose2D& pose) const {
+  const Pose2D p = (kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign)
+                       ? forwardPose(pose, forward_point_distance_)
+                       : pose;
+  const auto c = costmap_->worldToMap(p.position());
+  if (!c) return std::nullopt;  // "Trajectory Goes Off Grid."
+  return values_[costmap_->index(c->x, c->y)];
+}
+
+std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {
+  double total = aggregation_ == "product" ? 1.0 : 0.0;
+  for (const auto& pose : trajectory.poses) {
+    const auto v = scorePose(pose);
+    if (!v) return std::nullopt;
+    // stop_on_failure (default true): obstacles and unreachable cells are illegal.
+    if (*v == obstacle_score_ || *v == unreachable_score_) return std::nullopt;
+    if (aggregation_ == "last") {
+      total = *v;
+    } else if (aggregation_ == "sum") {
+      total += *v;
+    } else if (*v > 0) {
+      total *= *v;
+    }
+  }
+  return total;
+}
+
+}  // namespace dmsnav::nav

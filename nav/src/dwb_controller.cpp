@@ -1,0 +1,235 @@
+#include "dmsnav/nav/dwb_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dmsnav/nav/critics/base_obstacle_critic.hpp"
+#include "dmsnav/nav/critics/map_grid_critic.hpp"
+#include "dmsnav/nav/critics/oscillation_critic.hpp"
+#include "dmsnav/nav/critics/rotate_to_goal_critic.hpp"
+
+namespace dmsnav::nav {
+
+namespace {
+
+constexpr double kEpsilon = 1e-5;
+
+/// dwb_plugins projectVelocity: towards `target` at the acceleration / deceleration limit.
+double projectVelocity(double v0, double accel, double decel, double dt, double target) {
+  if (v0 < target) return std::min(target, v0 + accel * dt);
+  return std::max(target, v0 + decel * dt);
+}
+
+/// dwb_plugins::OneDVelocityIterator, materialised.
+std::vector<double> oneDSamples(double current, double min, double max, double accel, double decel,
+                                double dt, int num_samples) {
+  const double max_vel = projectVelocity(current, accel, decel, dt, max);
+  const double min_vel = projectVelocity(current, accel, decel, dt, min);
+  std::vector<double> out;
+  if (std::fabs(min_vel - max_vel) < kEpsilon) {
+    out.push_back(min_vel);
+    return out;
+  }
+  const int n = std::max(2, num_samples);
+  const double increment = (max_vel - min_vel) / std::max(1, n - 1);
+  double value = min_vel;
+  bool return_zero = true;
+  while (value <= max_vel + kEpsilon) {
+    out.push_back(value);
+    if (return_zero && value < 0.0 && value + increment > 0.0 &&
+        value + increment <= max_vel + kEpsilon) {
+      out.push_back(0.0);  // the iterator visits an exact zero where the window crosses it
+      return_zero = false;
+    }
+    value += increment;
+  }
+  return out;
+}
+
+std::unique_ptr<TrajectoryCritic> makeCritic(const CriticParams& c, const DwbParams& p) {
+  using Kind = MapGridCritic::Kind;
+  if (c.name == "BaseObstacle") return std::make_unique<BaseObstacleCritic>(c);
+  if (c.name == "PathDist") return std::make_unique<MapGridCritic>(c, Kind::kPathDist);
+  if (c.name == "GoalDist") return std::make_unique<MapGridCritic>(c, Kind::kGoalDist);
+  if (c.name == "PathAlign") return std::make_unique<MapGridCritic>(c, Kind::kPathAlign);
+  if (c.name == "GoalAlign") return std::make_unique<MapGridCritic>(c, Kind::kGoalAlign);
+  if (c.name == "RotateToGoal") {
+    return std::make_unique<RotateToGoalCritic>(c, p.xy_goal_tolerance, p.trans_stopped_velocity);
+  }
+  if (c.name == "Oscillation") return std::make_unique<OscillationCritic>(c);
+  return nullptr;  // nav_params rejects unknown critic names
+}
+
+}  // namespace
+
+DwbController::DwbController(const DwbParams& params, double control_period_s)
+    : params_(params), period_s_(control_period_s) {
+  for (const auto& c : params.critics) {
+    if (auto critic = makeCritic(c, params)) critics_.push_back(std::move(critic));
+  }
+}
+
+void DwbController::setPlan(const std::vector<Pose2D>& plan) {
+  plan_ = plan;
+  for (auto& c : critics_) c->reset();
+}
+
+bool DwbController::isValidSpeed(double x, double y, double theta) const {
+  // dwb_plugins::KinematicParameters::isValidSpeed.
+  const double vmag_sq = x * x + y * y;
+  if (params_.max_speed_xy >= 0.0 &&
+      vmag_sq > params_.max_speed_xy * params_.max_speed_xy + kEpsilon) {
+    return false;
+  }
+  if (params_.min_speed_xy >= 0.0 &&
+      vmag_sq + kEpsilon < params_.min_speed_xy * params_.min_speed_xy &&
+      params_.min_speed_theta >= 0.0 && std::fabs(theta) + kEpsilon < params_.min_speed_theta) {
+    return false;
+  }
+  return !(vmag_sq == 0.0 && theta == 0.0);
+}
+
+std::vector<Pose2D> DwbController::velocitySamples(const Pose2D& current) const {
+  const auto xs = oneDSamples(current.x, params_.min_vel_x, params_.max_vel_x, params_.acc_lim_x,
+                              params_.decel_lim_x, period_s_, params_.vx_samples);
+  const auto ys = oneDSamples(current.y, params_.min_vel_y, params_.max_vel_y, params_.acc_lim_y,
+                              params_.decel_lim_y, period_s_, params_.vy_samples);
+  const auto ts = oneDSamples(current.theta, -params_.max_vel_theta, params_.max_vel_theta,
+                              params_.acc_lim_theta, params_.decel_lim_theta, period_s_,
+                              params_.vtheta_samples);
+  std::vector<Pose2D> out;
+  out.reserve(xs.size() * ys.size() * ts.size());
+  for (double x : xs) {
+    for (double y : ys) {
+      for (double t : ts) {
+        if (isValidSpeed(x, y, t)) out.push_back({x, y, t});
+      }
+    }
+  }
+  return out;
+}
+
+Trajectory2D DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
+                                               const Pose2D& cmd) const {
+  Trajectory2D traj;
+  traj.velocity = cmd;
+  int steps = 0;
+  if (params_.discretize_by_time) {
+    steps = static_cast<int>(std::ceil(params_.sim_time / params_.time_granularity));
+  } else {
+    const double linear = std::hypot(cmd.x, cmd.y) * params_.sim_time;
+    const double angular = std::fabs(cmd.theta) * params_.sim_time;
+    steps = static_cast<int>(std::ceil(
+        std::max(linear / params_.linear_granularity, angular / params_.angular_granularity)));
+  }
+  steps = std::max(steps, 1);
+  const double dt = params_.sim_time / steps;
+  traj.poses.reserve(static_cast<std::size_t>(steps) + 1);
+  traj.poses.push_back(start);
+  Pose2D pose = start;
+  Pose2D vel = start_vel;
+  for (int i = 0; i < steps; ++i) {
+    vel.x = projectVelocity(vel.x, params_.acc_lim_x, params_.decel_lim_x, dt, cmd.x);
+    vel.y = projectVelocity(vel.y, params_.acc_lim_y, params_.decel_lim_y, dt, cmd.y);
+    vel.theta =
+        projectVelocity(vel.theta, params_.acc_lim_theta, params_.decel_lim_theta, dt, cmd.theta);
+    const double c = std::cos(pose.theta);
+    const double s = std::sin(pose.theta);
+    pose.x += (vel.x * c - vel.y * s) * dt;
+    pose.y += (vel.x * s + vel.y * c) * dt;
+    pose.theta += vel.theta * dt;
+    traj.poses.push_back(pose);
+  }
+  if (!params_.include_last_point && traj.poses.size() > 1) traj.poses.pop_back();
+  return traj;
+}
+
+bool DwbController::transformPlan(const Costmap2D& costmap, const Pose2D& pose,
+                                  const Pose2D& plan_to_local) {
+  // DWBLocalPlanner::transformGlobalPlan (Humble), distances in the plan frame.
+  transformed_.clear();
+  if (plan_.empty()) return false;
+  const Pose2D robot = plan_to_local.inverse().compose(pose);
+  const double dist_threshold =
+      std::max(costmap.sizeX(), costmap.sizeY()) * costmap.resolution() / 2.0;
+  const double start_threshold =
+      params_.prune_plan ? std::min(dist_threshold, params_.prune_distance) : dist_threshold;
+  const double end_threshold = std::min(dist_threshold, params_.forward_prune_distance);
+  // first_after_integrated_distance(forward_prune_distance)
+  std::size_t prune_point = plan_.size();
+  double integrated = 0.0;
+  for (std::size_t i = 1; i < plan_.size(); ++i) {
+    integrated += distance(plan_[i - 1].position(), plan_[i].position());
+    if (integrated > params_.forward_prune_distance) {
+      prune_point = i;
+      break;
+    }
+  }
+  std::size_t begin = prune_point;
+  for (std::size_t i = 0; i < prune_point; ++i) {
+    if (distance(robot.position(), plan_[i].position()) < start_threshold) {
+      begin = i;
+      break;
+    }
+  }
+  std::size_t end = plan_.size();
+  for (std::size_t i = begin; i < plan_.size(); ++i) {
+    if (distance(robot.position(), plan_[i].position()) > end_threshold) {
+      end = i;
+      break;
+    }
+  }
+  for (std::size_t i = begin; i < end; ++i) transformed_.push_back(plan_to_local.compose(plan_[i]));
+  if (params_.prune_plan) plan_.erase(plan_.begin(), plan_.begin() + static_cast<long>(begin));
+  return !transformed_.empty();
+}
+
+ControlResult DwbController::computeVelocityCommands(const Costmap2D& costmap, const Pose2D& pose,
+                                                     const Pose2D& velocity,
+                                                     const Pose2D& plan_to_local, Time now) {
+  ControlResult result;
+  const Pose2D goal = plan_.empty() ? pose : plan_to_local.compose(plan_.back());
+  if (!transformPlan(costmap, pose, plan_to_local)) {
+    result.error = ControlError::kEmptyPlan;  // "Resulting plan has 0 poses in it."
+    return result;
+  }
+  const CriticData data{&costmap, pose, velocity, goal, &transformed_, now};
+  for (auto& c : critics_) c->prepare(data);
+  double best_score = -1.0;
+  for (const Pose2D& twist : velocitySamples(velocity)) {
+    Trajectory2D traj = generateTrajectory(pose, velocity, twist);
+    double total = 0.0;
+    bool legal = true;
+    for (auto& c : critics_) {
+      const double scale = c->scale();
+      if (scale == 0.0) continue;
+      const auto s = c->score(traj);
+      if (!s) {
+        legal = false;
+        break;
+      }
+      total += *s * scale;
+      if (params_.short_circuit_trajectory_evaluation && best_score > 0 && total > best_score) {
+        break;
+      }
+    }
+    if (!legal) {
+      ++result.illegal;
+      continue;
+    }
+    ++result.legal;
+    if (best_score < 0 || total < best_score) {
+      best_score = total;
+      result.best = std::move(traj);
+    }
+  }
+  if (best_score < 0) {
+    result.error = ControlError::kNoLegalTrajectory;
+    return result;
+  }
+  result.cmd_vel = result.best.velocity;
+  for (auto& c : critics_) c->debrief(*result.cmd_vel, now);
+  return result;
+}
+
+}  // namespace dmsnav::nav

@@ -1,0 +1,60 @@
+#include "dmsnav/nav/planner_server.hpp"
+
+namespace dmsnav::nav {
+
+PlannerServer::PlannerServer(const PlannerParams& params, Bus& bus, CostmapNode& global_costmap,
+                             const RobotState& robot)
+    : params_(params),
+      bus_(bus),
+      costmap_(global_costmap),
+      robot_(robot),
+      lifecycle_(bus, "planner_server") {
+  for (const auto& [id, p] : params.planners) planners_[id] = std::make_unique<NavfnPlanner>(p);
+}
+
+PlanResult PlannerServer::computePathToPose(const Pose2D& goal, const std::optional<Pose2D>& start,
+                                            const std::string& planner_id) {
+  PlanResult result;
+  if (!lifecycle_.isActive()) {
+    result.error = PlanError::kInactive;
+    return result;
+  }
+  // An empty id selects the only planner, as Nav2 does with a single plugin.
+  auto it =
+      planner_id.empty() && planners_.size() == 1 ? planners_.begin() : planners_.find(planner_id);
+  if (it == planners_.end()) {
+    result.error = PlanError::kUnknownPlanner;
+    return result;
+  }
+  const auto from = start ? start : robot_.pose(Frame::kMap);
+  if (!from) {
+    result.error = PlanError::kStartOutsideMap;
+    return result;
+  }
+  result = it->second->makePlan(costmap_.costmap(), *from, goal);
+  ++plans_;
+  if (result.ok()) bus_.publish("/plan", toPathMsg(result.path, bus_.now(), "map"));
+  return result;
+}
+
+msg::Path toPathMsg(const std::vector<Pose2D>& poses, Time stamp, const std::string& frame) {
+  msg::Path path;
+  path.header.stamp = stamp;
+  path.header.frame_id = frame;
+  for (const auto& p : poses) {
+    msg::PoseStamped ps;
+    ps.header = path.header;
+    ps.pose = msg::toPose(p);
+    path.poses.push_back(ps);
+  }
+  return path;
+}
+
+std::vector<Pose2D> fromPathMsg(const msg::Path& path) {
+  std::vector<Pose2D> out;
+  out.reserve(path.poses.size());
+  for (const auto& p : path.poses) out.push_back(msg::toPose2D(p.pose));
+  return out;
+}
+
+}  // namespace dmsnav::nav
