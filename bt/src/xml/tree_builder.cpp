@@ -170,7 +170,7 @@ void TreeBuilder::readPorts(const XmlElement& element, const TreeNodeManifest& m
       } catch (const std::logic_error& e) {
         throw InputError(element.file, a.line, field, "one type per blackboard entry", e.what());
       }
-    } else if (info.direction != PortDirection::INPUT) {
+    } else if (info.direction == PortDirection::OUTPUT) {
       throw InputError(element.file, a.line, field,
                        "a blackboard reference {key} for an output port", a.value);
     } else if (info.converter) {

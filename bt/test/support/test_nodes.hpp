@@ -48,7 +48,7 @@ class ScriptedCondition : public ConditionNode {
   int ticks_{0};
 };
 
-/// An asynchronous action: RUNNING for `running_ticks` ticks, then `result`
+/// An asynchronous action: RUNNING on its first `running_ticks` ticks, then `result`
 /// (BT.CPP's AsyncActionTest with ticks instead of time).
 class ScriptedAsyncAction : public StatefulActionNode {
  public:
@@ -104,5 +104,39 @@ T& findNode(Tree& tree, const std::string& name) {
 inline std::string mainTree(const std::string& body) {
   return "<root BTCPP_format=\"4\"><BehaviorTree ID=\"Main\">" + body + "</BehaviorTree></root>";
 }
+
+}  // namespace dmsnav::bt::testing
+
+namespace dmsnav::bt::testing {
+
+/// A factory with the test doubles and a tree built from `body` (one tree "Main").
+struct TreeFixture {
+  BtFactory factory;
+  Tree tree;
+
+  explicit TreeFixture(const std::string& body, bool whole_xml = false) {
+    registerTestNodes(factory);
+    tree = factory.createTreeFromText(whole_xml ? body : mainTree(body));
+  }
+  ScriptedAction& action(const std::string& name) { return findNode<ScriptedAction>(tree, name); }
+  ScriptedCondition& condition(const std::string& name) {
+    return findNode<ScriptedCondition>(tree, name);
+  }
+  ScriptedAsyncAction& async(const std::string& name) {
+    return findNode<ScriptedAsyncAction>(tree, name);
+  }
+  NodeStatus statusOf(const std::string& name) {
+    NodeStatus s = NodeStatus::IDLE;
+    bool found = false;
+    tree.applyVisitor([&](const TreeNode& node) {
+      if (node.name() == name) {
+        s = node.status();
+        found = true;
+      }
+    });
+    if (!found) throw std::runtime_error("no node named " + name);
+    return s;
+  }
+};
 
 }  // namespace dmsnav::bt::testing
