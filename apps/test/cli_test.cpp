@@ -1,0 +1,120 @@
+#include "cli.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace dmsnav::app {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kSource = DMSNAV_SOURCE_DIR;
+const fs::path kData = DMSNAV_TEST_DATA_DIR;
+
+struct Outcome {
+  int code{0};
+  std::string out{};
+  std::string err{};
+};
+
+Outcome cli(const std::vector<std::string>& args) {
+  std::ostringstream out, err;
+  const int code = runCli(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string blankWallTime(const std::string& json) {
+  return std::regex_replace(json, std::regex("\"wall_time\":[0-9.eE+-]+"), "\"wall_time\":0");
+}
+
+TEST(Cli, HelpListsTheCommands) {
+  const Outcome r = cli({"--help"});
+  EXPECT_EQ(r.code, kExitOk);
+  for (const char* word : {"run", "eval", "merge", "validate", "bt"}) {
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  }
+}
+
+TEST(Cli, NoArgumentsOrUnknownCommandIsBadInput) {
+  EXPECT_EQ(cli({}).code, kExitBadInput);
+  const Outcome r = cli({"fly"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("unknown command 'fly'"), std::string::npos);
+}
+
+TEST(Cli, RunJsonIsTheEpisodeShapeAndIdenticalAcrossRuns) {
+  const std::string scenario = (kSource / "scenarios/dynamic_world/peds_1.0.yaml").string();
+  const Outcome a = cli({"run", scenario, "--system", "none", "--seed", "7", "--json"});
+  const Outcome b = cli({"run", scenario, "--system", "none", "--seed", "7", "--json"});
+  ASSERT_EQ(a.code, kExitOk) << a.err;
+  ASSERT_EQ(b.code, kExitOk) << b.err;
+  EXPECT_EQ(blankWallTime(a.out), blankWallTime(b.out));
+  EXPECT_EQ(a.out.rfind("{\"scenario\":\"dynamic_world_peds_1.0\",\"system\":\"none\",\"seed\":7,"
+                        "\"outcome\":",
+                        0),
+            0U)
+      << a.out;
+  for (const char* key : {"\"expectations\":{\"reach_goal\":", "\"metrics\":{\"time_to_goal\":",
+                          "\"recoveries\":{\"spin\":0,\"backup\":0,\"wait\":0,\"clear_costmap\":0}",
+                          "\"events\":["}) {
+    EXPECT_NE(a.out.find(key), std::string::npos) << key << " in " << a.out;
+  }
+  EXPECT_EQ(a.out.back(), '\n');
+}
+
+TEST(Cli, RunWithoutJsonPrintsASummaryAndWritesOut) {
+  const fs::path dir = fs::temp_directory_path() / "dmsnav_cli_test_out";
+  fs::remove_all(dir);
+  const Outcome r = cli(
+      {"run", (kData / "room_scenario.yaml").string(), "--system", "none", "--out", dir.string()});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("room_basic (none, seed 1): "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("expectations:"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "result.json"));
+  fs::remove_all(dir);
+}
+
+TEST(Cli, RunBadInputExitsTwoWithTheField) {
+  const std::string scenario = (kData / "room_scenario.yaml").string();
+  Outcome r = cli({"run", (kData / "missing.yaml").string()});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0U) << r.err;
+  r = cli({"run", scenario, "--seed", "seven"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+  r = cli({"run", scenario, "--system", "warp"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("system"), std::string::npos) << r.err;
+  r = cli({"run", scenario, "--fast"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("unknown option '--fast'"), std::string::npos) << r.err;
+  r = cli({"run", (kData / "bad_syntax.yaml").string()});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("bad_syntax.yaml:"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ValidateTellsKindsApart) {
+  const Outcome r =
+      cli({"validate", (kData / "room.yaml").string(), (kData / "room_scenario.yaml").string(),
+           (kSource / "scenarios/house/gl_pl_1.yaml").string()});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("room.yaml: ok (map, 40 x 30 cells)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("room_scenario.yaml: ok (scenario, 'room_basic')"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("gl_pl_1.yaml: ok (scenario"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ValidateReportsEveryBadFileAndExitsTwo) {
+  const Outcome r = cli({"validate", (kData / "bad_syntax.yaml").string(),
+                         (kData / "trajectory_ok.txt").string(), (kData / "room.yaml").string()});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("bad_syntax.yaml"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trajectory_ok.txt"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("room.yaml: ok"), std::string::npos) << "the good file is still checked";
+}
+
+}  // namespace
+}  // namespace dmsnav::app
