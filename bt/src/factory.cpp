@@ -188,8 +188,11 @@ void BtFactory::validateFile(const std::filesystem::path& path) const {
   ParsedDocument document = loadXmlFile(path, manifests_);
   warnings_ = document.warnings;
   validateDocument(document, manifests_, enums_, [this](const std::string& id) {
+    // Only built-ins are constructed (they have no side effects and check their own ports,
+    // e.g. scripts); other nodes become placeholders so validation never runs user code.
     auto it = registrations_.find(id);
-    return (it == registrations_.end() || !it->second.builder) ? nullptr : &it->second.builder;
+    const bool usable = it != registrations_.end() && it->second.builder && it->second.builtin;
+    return usable ? &it->second.builder : nullptr;
   });
 }
 
@@ -197,8 +200,11 @@ void BtFactory::validateText(const std::string& xml_text) const {
   ParsedDocument document = loadXmlText(xml_text, kTextSource, manifests_);
   warnings_ = document.warnings;
   validateDocument(document, manifests_, enums_, [this](const std::string& id) {
+    // Only built-ins are constructed (they have no side effects and check their own ports,
+    // e.g. scripts); other nodes become placeholders so validation never runs user code.
     auto it = registrations_.find(id);
-    return (it == registrations_.end() || !it->second.builder) ? nullptr : &it->second.builder;
+    const bool usable = it != registrations_.end() && it->second.builder && it->second.builtin;
+    return usable ? &it->second.builder : nullptr;
   });
 }
 

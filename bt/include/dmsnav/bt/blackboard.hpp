@@ -145,6 +145,7 @@ void Blackboard::set(const std::string& key, T value) {
     if constexpr (!std::is_same_v<T, std::string>) {
       entry.type = std::type_index(typeid(T));
       entry.type_name = typeName<T>();
+      entry.converter = &detail::convertToAny<T>;
     }
   } else if (entry.type != std::type_index(typeid(T))) {
     if constexpr (std::is_same_v<T, std::string>) {

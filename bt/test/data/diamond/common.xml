@@ -1,0 +1,3 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Common"><AlwaysSuccess/></BehaviorTree>
+</root>

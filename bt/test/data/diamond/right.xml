@@ -1,0 +1,4 @@
+<root BTCPP_format="4">
+  <include path="common.xml"/>
+  <BehaviorTree ID="Right"><SubTree ID="Common"/></BehaviorTree>
+</root>
