@@ -127,8 +127,10 @@ void ControllerServer::cycle(Time now) {
   if (std::fabs(vel.x) < params_.min_x_velocity_threshold) vel.x = 0.0;
   if (std::fabs(vel.y) < params_.min_y_velocity_threshold) vel.y = 0.0;
   if (std::fabs(vel.theta) < params_.min_theta_velocity_threshold) vel.theta = 0.0;
+  // T_map_odom maps odom poses into the map; the plan goes the other way.
+  const Pose2D map_into_odom = map_to_odom->inverse();
   const ControlResult r =
-      controller_->computeVelocityCommands(costmap_.costmap(), *pose, vel, *map_to_odom, now);
+      controller_->computeVelocityCommands(costmap_.costmap(), *pose, vel, map_into_odom, now);
   if (!r.cmd_vel) {
     const std::string why =
         r.error == ControlError::kEmptyPlan
@@ -149,7 +151,7 @@ void ControllerServer::cycle(Time now) {
   publish(*r.cmd_vel);
   bus_.publish("/local_plan", toPathMsg(r.best.poses, now, "odom"));
   // isGoalReached: the path's end pose brought into the costmap frame.
-  const Pose2D goal_local = map_to_odom->compose(end_pose_);
+  const Pose2D goal_local = map_into_odom.compose(end_pose_);
   if (goal_checker_->isGoalReached(*pose, goal_local)) finish(ActionState::kSucceeded, "");
 }
 

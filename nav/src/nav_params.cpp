@@ -151,7 +151,9 @@ NavfnParams readNavfn(const Nodes& nodes, const std::string& path, ParamReport& 
   }
   NavfnParams n;
   n.tolerance = p.number("tolerance", 0.5, 0.0, 100.0, "m");
+  // NavFn's A* variant is not implemented: use_astar: true plans with Dijkstra and is reported.
   n.use_astar = p.flag("use_astar", false);
+  if (n.use_astar) report.add(path + ".use_astar (planned with Dijkstra)");
   n.allow_unknown = p.flag("allow_unknown", true);
   n.use_final_approach_orientation = p.flag("use_final_approach_orientation", false);
   p.finish();

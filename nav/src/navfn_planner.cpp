@@ -102,13 +102,7 @@ void NavfnPlanner::propagate(Cell robot, Cell goal) {
       const float p = updatedPotential(nb);
       if (p < potential_[nb]) {
         potential_[nb] = p;
-        float priority = p;
-        if (params_.use_astar) {
-          const float dx = static_cast<float>(nb % nx_ - goal.x);
-          const float dy = static_cast<float>(nb / nx_ - goal.y);
-          priority += std::sqrt(dx * dx + dy * dy) * kCostNeutral;
-        }
-        open.push({params_.use_astar ? priority : p, nb});
+        open.push({p, nb});
       }
     }
   }

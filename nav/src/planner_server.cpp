@@ -14,6 +14,14 @@ PlannerServer::PlannerServer(const PlannerParams& params, Bus& bus, CostmapNode&
 
 PlanResult PlannerServer::computePathToPose(const Pose2D& goal, const std::optional<Pose2D>& start,
                                             const std::string& planner_id) {
+  PlanResult result = plan(goal, start, planner_id);
+  last_error_ = result.error;
+  if (result.ok()) bus_.publish("/plan", toPathMsg(result.path, bus_.now(), "map"));
+  return result;
+}
+
+PlanResult PlannerServer::plan(const Pose2D& goal, const std::optional<Pose2D>& start,
+                               const std::string& planner_id) {
   PlanResult result;
   if (!lifecycle_.isActive()) {
     result.error = PlanError::kInactive;
@@ -31,10 +39,18 @@ PlanResult PlannerServer::computePathToPose(const Pose2D& goal, const std::optio
     result.error = PlanError::kStartOutsideMap;
     return result;
   }
-  result = it->second->makePlan(costmap_.costmap(), *from, goal);
   ++plans_;
-  if (result.ok()) bus_.publish("/plan", toPathMsg(result.path, bus_.now(), "map"));
-  return result;
+  return it->second->makePlan(costmap_.costmap(), *from, goal);
+}
+
+bool PlannerServer::isPathValid(const std::vector<Pose2D>& path) const {
+  if (path.empty()) return false;
+  const Costmap2D& costmap = costmap_.costmap();
+  for (const auto& p : path) {
+    const auto c = costmap.worldToMap(p.position());
+    if (c && costmap.cost(c->x, c->y) == msg::kLethalObstacle) return false;
+  }
+  return true;
 }
 
 msg::Path toPathMsg(const std::vector<Pose2D>& poses, Time stamp, const std::string& frame) {

@@ -39,7 +39,7 @@ struct CostmapParams {
 
 struct NavfnParams {
   double tolerance{0.5};  ///< m
-  bool use_astar{false};
+  bool use_astar{false};  ///< accepted; dmsnav always plans with Dijkstra (reported)
   bool allow_unknown{true};
   bool use_final_approach_orientation{false};
 };

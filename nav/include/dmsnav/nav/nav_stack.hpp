@@ -23,7 +23,10 @@
 
 namespace dmsnav::nav {
 
-struct NavParams;  // nav_params.hpp
+struct NavParams;     // nav_params.hpp
+class LayerRegistry;  // layer_registry.hpp
+class RobotState;     // localization.hpp
+class CostmapNode;    // costmap_node.hpp
 
 enum class NavStatus { kIdle, kRunning, kSucceeded, kAborted, kCanceled };
 
@@ -35,6 +38,12 @@ struct NavStackOptions {
   /// Publish the controller's output on /cmd_vel as well as /cmd_vel_nav (true until a velocity
   /// mux sits between them).
   bool direct_cmd_vel{true};
+  /// Costmap layer plugins (null = the built-ins). A higher layer adds its own plugin names to a
+  /// registry from LayerRegistry::withBuiltins() and passes it here; it must outlive the stack.
+  const LayerRegistry* layer_registry{nullptr};
+  /// Executor priority of the stack's components (ties at one instant run lowest first);
+  /// higher than the simulator's so sensors are fresh when the stack runs.
+  int priority{10};
 };
 
 class NavStack {
@@ -56,6 +65,15 @@ class NavStack {
   /// Parameter keys found in the file that the stack does not implement (reported, not dropped
   /// silently).
   const std::vector<std::string>& unsupportedParameters() const;
+
+  /// The parameters in use.
+  const NavParams& params() const;
+  /// Feedback: remaining distance along the current path (m).
+  double distanceRemaining() const;
+  /// The robot's estimated pose in the map frame (odometry + localization).
+  std::optional<Pose2D> estimatedPose() const;
+  CostmapNode& localCostmap();
+  CostmapNode& globalCostmap();
 
  private:
   struct Impl;

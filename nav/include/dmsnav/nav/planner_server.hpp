@@ -22,10 +22,16 @@ class PlannerServer {
   /// Plans from `start` (or the robot's pose in the map frame) to `goal` (map frame).
   PlanResult computePathToPose(const Pose2D& goal, const std::optional<Pose2D>& start,
                                const std::string& planner_id);
+  /// Nav2's IsPathValid service: no pose of `path` (map frame) on a lethal cell.
+  bool isPathValid(const std::vector<Pose2D>& path) const;
   Lifecycle& lifecycle() { return lifecycle_; }
   int plansComputed() const { return plans_; }
+  /// The error of the last request (kNone after a success).
+  PlanError lastError() const { return last_error_; }
 
  private:
+  PlanResult plan(const Pose2D& goal, const std::optional<Pose2D>& start,
+                  const std::string& planner_id);
   PlannerParams params_;
   Bus& bus_;
   CostmapNode& costmap_;
@@ -33,6 +39,7 @@ class PlannerServer {
   Lifecycle lifecycle_;
   std::map<std::string, std::unique_ptr<NavfnPlanner>> planners_;
   int plans_{0};
+  PlanError last_error_{PlanError::kNone};
 };
 
 /// A planned path as a nav_msgs/Path in `frame`.

@@ -1,0 +1,80 @@
+#include "dmsnav/nav/nav_stack.hpp"
+
+#include <algorithm>
+
+#include "dmsnav/nav/behavior_server.hpp"
+#include "dmsnav/nav/bt_navigator.hpp"
+#include "dmsnav/nav/controller_server.hpp"
+#include "dmsnav/nav/costmap_node.hpp"
+#include "dmsnav/nav/layer_registry.hpp"
+#include "dmsnav/nav/localization.hpp"
+#include "dmsnav/nav/nav_params.hpp"
+#include "dmsnav/nav/planner_server.hpp"
+
+namespace dmsnav::nav {
+
+struct NavStack::Impl {
+  Impl(const NavStackOptions& options, Bus& bus, Executor& executor)
+      : builtins(LayerRegistry::withBuiltins()),
+        registry(options.layer_registry != nullptr ? *options.layer_registry : builtins),
+        params(loadNavParams(options.params_file, &registry)),
+        robot(bus, std::make_unique<OdometryLocalization>(bus)),
+        global(params.global_costmap, bus, robot, registry, report),
+        local(params.local_costmap, bus, robot, registry, report),
+        planner(params.planner, bus, global, robot),
+        controller(params.controller, bus, local, robot, options.direct_cmd_vel),
+        behaviors(params.behavior, bus, local, robot, options.direct_cmd_vel),
+        context{&bus, &robot, &planner, &controller, &behaviors, &clear_counts, 0.25},
+        navigator(params.navigator, options.tree_file, bus, context) {
+    // Costmaps first, then the navigator (which may send a new path), then the servers.
+    executor.add(global, options.priority);
+    executor.add(local, options.priority);
+    executor.add(navigator, options.priority + 1);
+    executor.add(controller, options.priority + 2);
+    executor.add(behaviors, options.priority + 2);
+  }
+
+  LayerRegistry builtins;
+  const LayerRegistry& registry;
+  NavParams params;
+  ParamReport report;
+  RobotState robot;
+  CostmapNode global;
+  CostmapNode local;
+  PlannerServer planner;
+  ControllerServer controller;
+  BehaviorServer behaviors;
+  std::map<std::string, int> clear_counts;
+  NavNodeContext context;
+  BtNavigator navigator;
+};
+
+NavStack::NavStack(const NavStackOptions& options, Bus& bus, Executor& executor)
+    : impl_(std::make_unique<Impl>(options, bus, executor)) {}
+
+NavStack::~NavStack() = default;
+
+void NavStack::navigateToPose(const Pose2D& goal) { impl_->navigator.navigateToPose(goal); }
+void NavStack::cancel() { impl_->navigator.cancel(); }
+NavStatus NavStack::status() const { return impl_->navigator.status(); }
+std::string NavStack::abortReason() const { return impl_->navigator.abortReason(); }
+
+std::map<std::string, int> NavStack::recoveryCounts() const {
+  std::map<std::string, int> out{
+      {"spin", 0}, {"backup", 0}, {"wait", 0}, {"clear_costmap", 0}, {"drive_on_heading", 0}};
+  for (const auto& [name, n] : impl_->behaviors.starts()) out[name] += n;
+  for (const auto& [name, n] : impl_->clear_counts) out[name] += n;
+  return out;
+}
+
+const std::vector<std::string>& NavStack::unsupportedParameters() const {
+  return impl_->params.unsupported;
+}
+
+const NavParams& NavStack::params() const { return impl_->params; }
+double NavStack::distanceRemaining() const { return impl_->controller.distanceToGoal(); }
+std::optional<Pose2D> NavStack::estimatedPose() const { return impl_->robot.pose(Frame::kMap); }
+CostmapNode& NavStack::localCostmap() { return impl_->local; }
+CostmapNode& NavStack::globalCostmap() { return impl_->global; }
+
+}  // namespace dmsnav::nav

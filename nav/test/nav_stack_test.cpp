@@ -1,0 +1,123 @@
+#include "dmsnav/nav/nav_stack.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "dmsnav/core/event.hpp"
+#include "dmsnav/nav/costmap_node.hpp"
+#include "dmsnav/nav/nav_params.hpp"
+#include "support/unicycle_sim.hpp"
+
+namespace dmsnav::nav {
+namespace {
+
+using test::UnicycleSim;
+using test::UnicycleSimOptions;
+
+struct Episode {
+  Bus bus;
+  Executor executor{bus};
+  std::unique_ptr<UnicycleSim> sim;
+  std::unique_ptr<NavStack> stack;
+  std::vector<Event> events;
+
+  Episode(const msg::OccupancyGrid& map, Pose2D start, NavStackOptions options = {}) {
+    UnicycleSimOptions so;
+    so.start = start;
+    sim = std::make_unique<UnicycleSim>(bus, map, so);
+    executor.add(*sim, 0);
+    sim->publishStart();
+    bus.subscribe<Event>(kEventsTopic, [this](const Event& e) { events.push_back(e); });
+    stack = std::make_unique<NavStack>(options, bus, executor);
+  }
+  /// Runs until the goal finishes or `limit_s` of simulated time passed.
+  NavStatus run(double limit_s) {
+    const Time end = bus.now() + Duration::fromSeconds(limit_s);
+    while (bus.now() < end) {
+      executor.runFor(Duration::fromMilliseconds(100));
+      const NavStatus s = stack->status();
+      if (s != NavStatus::kRunning && s != NavStatus::kIdle) return s;
+    }
+    return stack->status();
+  }
+};
+
+msg::OccupancyGrid roomWithWall() {
+  // 8 x 6 m room, a wall from the bottom up to y = 4 at x = 4.
+  return test::makeGrid(8.0, 6.0, 0.05, {{3.9, 0.0, 4.1, 4.0}});
+}
+
+TEST(NavStack, ReachesGoalAroundAWallWithDefaultTree) {
+  Episode ep(roomWithWall(), {1.0, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromMilliseconds(100));
+  ep.stack->navigateToPose({6.5, 1.0, 0.0});
+  EXPECT_EQ(ep.run(200.0), NavStatus::kSucceeded) << ep.stack->abortReason();
+  EXPECT_LT(distance(ep.sim->pose().position(), {6.5, 1.0}), 0.3);
+  EXPECT_EQ(ep.sim->contactTicks(), 0);
+  // The path goes around the wall's top end (y > 4), so it is much longer than 5.5 m.
+  EXPECT_GT(ep.sim->pathLength(), 8.0);
+}
+
+TEST(NavStack, RunsNav2HumbleDefaultTreeUnchanged) {
+  const std::filesystem::path tree = std::filesystem::path(DMSNAV_SHARED_DIR) /
+                                     "external/nav2/humble/behavior_trees/"
+                                     "navigate_to_pose_w_replanning_and_recovery.xml";
+  if (!std::filesystem::exists(tree)) GTEST_SKIP() << "no " << tree;
+  NavStackOptions options;
+  options.tree_file = tree;
+  Episode ep(roomWithWall(), {1.0, 1.0, 0.0}, options);
+  ep.executor.runFor(Duration::fromMilliseconds(100));
+  ep.stack->navigateToPose({6.5, 4.8, 1.57});
+  EXPECT_EQ(ep.run(200.0), NavStatus::kSucceeded) << ep.stack->abortReason();
+  EXPECT_LT(distance(ep.sim->pose().position(), {6.5, 4.8}), 0.3);
+  EXPECT_LT(std::fabs(angleDiff(ep.sim->pose().theta, 1.57)), 0.3);
+  EXPECT_EQ(ep.sim->contactTicks(), 0);
+}
+
+TEST(NavStack, GoalOutsideTheMapAbortsAfterRecoveries) {
+  Episode ep(roomWithWall(), {1.0, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromMilliseconds(100));
+  ep.stack->navigateToPose({20.0, 20.0, 0.0});
+  EXPECT_EQ(ep.run(600.0), NavStatus::kAborted);
+  EXPECT_NE(ep.stack->abortReason().find("goal outside the costmap"), std::string::npos)
+      << ep.stack->abortReason();
+  const auto counts = ep.stack->recoveryCounts();
+  EXPECT_GT(counts.at("clear_costmap"), 0);
+  EXPECT_GT(counts.at("spin"), 0);
+  EXPECT_GT(counts.at("wait"), 0);
+  bool saw_result = false;
+  for (const auto& e : ep.events) saw_result = saw_result || e.type == "goal_result";
+  EXPECT_TRUE(saw_result);
+}
+
+TEST(NavStack, CancelStopsTheRobot) {
+  Episode ep(roomWithWall(), {1.0, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromMilliseconds(100));
+  ep.stack->navigateToPose({6.5, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromSeconds(5.0));
+  ep.stack->cancel();
+  EXPECT_EQ(ep.stack->status(), NavStatus::kCanceled);
+  const Pose2D at_cancel = ep.sim->pose();
+  ep.executor.runFor(Duration::fromSeconds(3.0));
+  EXPECT_LT(distance(ep.sim->pose().position(), at_cancel.position()), 0.05);
+}
+
+TEST(NavStack, PublishesCostmapsAndPlans) {
+  Episode ep(roomWithWall(), {1.0, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromMilliseconds(100));
+  ep.stack->navigateToPose({6.5, 1.0, 0.0});
+  ep.executor.runFor(Duration::fromSeconds(3.0));
+  EXPECT_GT(ep.bus.publishedCount("/local_costmap/costmap"), 3u);
+  EXPECT_GT(ep.bus.publishedCount("/global_costmap/costmap"), 1u);
+  EXPECT_GT(ep.bus.publishedCount("/plan"), 1u);
+  EXPECT_GT(ep.bus.publishedCount("/local_plan"), 10u);
+  EXPECT_GT(ep.bus.publishedCount("/cmd_vel_nav"), 10u);
+  const auto* local = ep.bus.latest<msg::Costmap>("/local_costmap/costmap");
+  ASSERT_NE(local, nullptr);
+  EXPECT_EQ(local->metadata.width, 60u);
+  EXPECT_EQ(local->header.frame_id, "odom");
+}
+
+}  // namespace
+}  // namespace dmsnav::nav
