@@ -4,7 +4,11 @@ namespace dmsnav::bt {
 
 namespace {
 constexpr Duration kDefaultSleep = Duration::fromMilliseconds(10);  // BT.CPP's sleep_time
-}
+// BT.CPP re-ticks without bound while nodes emit wake-up signals, so
+// RetryUntilSuccessful(num_attempts=-1) over an instant failure never returns from tickOnce.
+// dmsnav returns RUNNING after this many extra ticks instead (docs/bt.md).
+constexpr int kMaxWakeUpTicks = 1000;
+}  // namespace
 
 Tree::Tree()
     : manual_clock_(std::make_unique<ManualClock>()), context_(std::make_shared<TreeContext>()) {
@@ -50,7 +54,9 @@ NodeStatus Tree::tickOnce() {
   context_->wake_up_requested = false;
   NodeStatus status = root->executeTick();
   // BT.CPP 4.x: a wake-up signal during the tick asks for another tick at once.
-  while (status == NodeStatus::RUNNING && context_->wake_up_requested) {
+  for (int extra = 0;
+       extra < kMaxWakeUpTicks && status == NodeStatus::RUNNING && context_->wake_up_requested;
+       ++extra) {
     context_->wake_up_requested = false;
     status = root->executeTick();
   }

@@ -30,7 +30,8 @@ class Tree {
   Tree& operator=(const Tree&) = delete;
 
   /// Ticks the root once; while it is RUNNING and a node called emitWakeUpSignal(), ticks it
-  /// again. A completed root is reset to IDLE afterwards (BT.CPP 4.x tickOnce).
+  /// again (at most 1000 extra ticks, so an endless retry cannot hang the caller). A completed
+  /// root is reset to IDLE afterwards (BT.CPP 4.x tickOnce).
   NodeStatus tickOnce();
   /// Ticks the root exactly once.
   NodeStatus tickExactlyOnce();
