@@ -7,18 +7,36 @@
 #include "dmsnav/bt/cli.hpp"
 #define DMSNAV_HAVE_BT_CLI 1
 #endif
+#if __has_include("dmsnav/nav/nav_bt_nodes.hpp")
+#include "dmsnav/nav/nav_bt_nodes.hpp"
+#define DMSNAV_HAVE_NAV_BT_NODES 1
+#endif
 
 namespace dmsnav::app {
+namespace {
+
+// Nav2's node models first (names and ports), then the implementations the layers provide, which
+// replace the models (BtFactory::registerNodeType replaces a model-only registration).
+void registerAllNodes(bt::BtFactory& factory) {
+  bt::registerNav2NodeModels(factory);
+#ifdef DMSNAV_HAVE_NAV_BT_NODES
+  nav::registerNavNodes(factory);
+#endif
+}
+
+}  // namespace
 
 void validateTreeFile(const std::filesystem::path& file) {
   bt::BtFactory factory;
-  bt::registerNav2NodeModels(factory);
+  registerAllNodes(factory);
   factory.validateFile(file);
 }
 
 int runBtSubcommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
 #ifdef DMSNAV_HAVE_BT_CLI
-  return bt::runBtCommand(args, out, err);
+  bt::BtFactory factory;
+  registerAllNodes(factory);
+  return bt::runBtCommand(args, factory, out, err);
 #else
   (void)args;
   (void)out;

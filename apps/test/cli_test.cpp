@@ -1,5 +1,12 @@
 #include "cli.hpp"
 
+#if __has_include("dmsnav/eval/replay_html.hpp")
+#define DMSNAV_HAVE_REPLAY_HTML 1
+#endif
+#if __has_include("dmsnav/bt/cli.hpp")
+#define DMSNAV_HAVE_BT_CLI 1
+#endif
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kSource = DMSNAV_SOURCE_DIR;
 const fs::path kData = DMSNAV_TEST_DATA_DIR;
+const fs::path kAppData = fs::path(DMSNAV_SOURCE_DIR) / "apps/test/data";
 
 struct Outcome {
   int code{0};
@@ -115,6 +123,41 @@ TEST(Cli, ValidateReportsEveryBadFileAndExitsTwo) {
   EXPECT_NE(r.err.find("trajectory_ok.txt"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("room.yaml: ok"), std::string::npos) << "the good file is still checked";
 }
+
+TEST(Cli, ValidateChecksTreesWithTheirLine) {
+  Outcome r = cli({"validate", (kAppData / "tiny_tree.xml").string()});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("tiny_tree.xml: ok (behavior tree)"), std::string::npos) << r.out;
+  r = cli({"validate", (kAppData / "bad_tree.xml").string()});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("bad_tree.xml:5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("TeleportToGoal"), std::string::npos) << r.err;
+}
+
+#ifdef DMSNAV_HAVE_BT_CLI
+TEST(Cli, BtIsForwardedToTheTreeLayer) {
+  Outcome r = cli({"bt", "validate", (kAppData / "tiny_tree.xml").string()});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  r = cli({"bt", "validate", (kAppData / "bad_tree.xml").string()});
+  EXPECT_EQ(r.code, kExitBadInput) << r.out;
+  r = cli({"bt", "models"});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("ComputePathToPose"), std::string::npos) << "Nav2's nodes are registered";
+}
+#endif
+
+#ifdef DMSNAV_HAVE_REPLAY_HTML
+TEST(Cli, RunReplayWritesASelfContainedHtmlFile) {
+  const fs::path file = fs::temp_directory_path() / "dmsnav_cli_test_replay.html";
+  fs::remove(file);
+  const Outcome r = cli({"run", (kData / "room_scenario.yaml").string(), "--system", "none",
+                         "--replay", file.string()});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  ASSERT_TRUE(fs::exists(file));
+  EXPECT_GT(fs::file_size(file), 1000U);
+  fs::remove(file);
+}
+#endif
 
 }  // namespace
 }  // namespace dmsnav::app
