@@ -9,10 +9,14 @@ namespace dmsnav::nav {
 
 const char* toString(BehaviorKind kind) {
   switch (kind) {
-    case BehaviorKind::kSpin: return "spin";
-    case BehaviorKind::kBackUp: return "backup";
-    case BehaviorKind::kDriveOnHeading: return "drive_on_heading";
-    case BehaviorKind::kWait: return "wait";
+    case BehaviorKind::kSpin:
+      return "spin";
+    case BehaviorKind::kBackUp:
+      return "backup";
+    case BehaviorKind::kDriveOnHeading:
+      return "drive_on_heading";
+    case BehaviorKind::kWait:
+      return "wait";
   }
   return "?";
 }
@@ -123,8 +127,7 @@ ActionState BehaviorServer::driveCycle(const Pose2D& pose) {
   const bool back = kind_ == BehaviorKind::kBackUp;
   const double command_x = back ? -std::fabs(goal_.target_distance) : goal_.target_distance;
   const double speed = back ? -std::fabs(goal_.speed) : goal_.speed;
-  const double travelled =
-      std::hypot(initial_pose_.x - pose.x, initial_pose_.y - pose.y);
+  const double travelled = std::hypot(initial_pose_.x - pose.x, initial_pose_.y - pose.y);
   if (travelled >= std::fabs(command_x)) {
     stop(ActionState::kSucceeded, "");
     return ActionState::kSucceeded;

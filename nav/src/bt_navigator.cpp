@@ -11,11 +11,16 @@ namespace {
 
 const char* statusName(NavStatus s) {
   switch (s) {
-    case NavStatus::kIdle: return "idle";
-    case NavStatus::kRunning: return "running";
-    case NavStatus::kSucceeded: return "succeeded";
-    case NavStatus::kAborted: return "aborted";
-    case NavStatus::kCanceled: return "canceled";
+    case NavStatus::kIdle:
+      return "idle";
+    case NavStatus::kRunning:
+      return "running";
+    case NavStatus::kSucceeded:
+      return "succeeded";
+    case NavStatus::kAborted:
+      return "aborted";
+    case NavStatus::kCanceled:
+      return "canceled";
   }
   return "?";
 }
@@ -60,7 +65,8 @@ std::string BtNavigator::failureReason() const {
   if (context_.planner->lastError() != PlanError::kNone) {
     reason += std::string("; planner: ") + toString(context_.planner->lastError());
   }
-  if (!context_.controller->error().empty()) reason += "; controller: " + context_.controller->error();
+  if (!context_.controller->error().empty())
+    reason += "; controller: " + context_.controller->error();
   if (!context_.behaviors->error().empty()) reason += "; behavior: " + context_.behaviors->error();
   return reason;
 }

@@ -130,7 +130,7 @@ CostmapParams readCostmap(const Nodes& nodes, const std::string& name, ParamRepo
     c.plugins.push_back(std::move(lc));
   }
   // Layer sections not named in `plugins` are ignored by Nav2: report them.
-  for (const auto& key : p.keys()) {
+  for (const auto& key : p.userKeys()) {
     const bool listed = std::find(plugins.begin(), plugins.end(), key) != plugins.end();
     bool is_section = false;
     for (const auto& n : nodes) is_section = is_section || (n.has(key) && n[key].isMap());
@@ -462,14 +462,15 @@ NavParams load(const Nodes& roots, const LayerRegistry* registry) {
 }  // namespace
 
 NavParams loadNavParams(const std::filesystem::path& file, const LayerRegistry* registry) {
-  Nodes roots{loadYamlString(kDefaultParamsYaml, "nav2_default.yaml")};
+  Nodes roots{loadYamlString(kDefaultParamsYaml, ParamSection::kDefaultsName)};
   if (!file.empty()) roots.push_back(loadYamlFile(file));
   return load(roots, registry);
 }
 
 NavParams loadNavParamsString(const std::string& text, const std::string& name,
                               const LayerRegistry* registry) {
-  Nodes roots{loadYamlString(kDefaultParamsYaml, "nav2_default.yaml"), loadYamlString(text, name)};
+  Nodes roots{loadYamlString(kDefaultParamsYaml, ParamSection::kDefaultsName),
+              loadYamlString(text, name)};
   return load(roots, registry);
 }
 

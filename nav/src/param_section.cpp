@@ -97,6 +97,17 @@ std::vector<std::string> ParamSection::keys() const {
   return out;
 }
 
+std::vector<std::string> ParamSection::userKeys() const {
+  std::vector<std::string> out;
+  for (const auto& n : nodes_) {
+    if (n.file() == kDefaultsName) continue;
+    for (const auto& [key, value] : n.entries()) {
+      if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+    }
+  }
+  return out;
+}
+
 void ParamSection::unsupported(std::initializer_list<std::string_view> keys) {
   for (auto key : keys) {
     known_.emplace(key);
@@ -112,7 +123,10 @@ void ParamSection::unsupportedPrefix(const std::string& prefix) {
 }
 
 void ParamSection::finish() {
+  bool has_user_node = false;
+  for (const auto& n : nodes_) has_user_node = has_user_node || n.file() != kDefaultsName;
   for (const auto& n : nodes_) {
+    if (has_user_node && n.file() == kDefaultsName) continue;
     for (const auto& [key, value] : n.entries()) {
       if (known_.count(key) != 0) continue;
       bool by_prefix = false;

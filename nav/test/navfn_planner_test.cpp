@@ -31,7 +31,8 @@ Costmap2D wallCostmap(bool with_wall = true) {
 
 double pathLength(const std::vector<Pose2D>& p) {
   double total = 0.0;
-  for (std::size_t i = 1; i < p.size(); ++i) total += distance(p[i - 1].position(), p[i].position());
+  for (std::size_t i = 1; i < p.size(); ++i)
+    total += distance(p[i - 1].position(), p[i].position());
   return total;
 }
 

@@ -27,11 +27,15 @@ bt::PortsList withServerPorts(bt::PortsList ports) {
 /// SUCCESS (Humble's default on_cancelled).
 NodeStatus fromAction(ActionState s) {
   switch (s) {
-    case ActionState::kRunning: return NodeStatus::RUNNING;
-    case ActionState::kSucceeded: return NodeStatus::SUCCESS;
-    case ActionState::kCanceled: return NodeStatus::SUCCESS;
+    case ActionState::kRunning:
+      return NodeStatus::RUNNING;
+    case ActionState::kSucceeded:
+      return NodeStatus::SUCCESS;
+    case ActionState::kCanceled:
+      return NodeStatus::SUCCESS;
     case ActionState::kAborted:
-    case ActionState::kIdle: return NodeStatus::FAILURE;
+    case ActionState::kIdle:
+      return NodeStatus::FAILURE;
   }
   return NodeStatus::FAILURE;
 }
@@ -41,13 +45,13 @@ Pose2D goalPose(const msg::PoseStamped& p) { return msg::toPose2D(p.pose); }
 /// Plans to `goal` (nav2_compute_path_to_pose_action). The planner answers within the tick.
 class ComputePathToPose : public bt::StatefulActionNode {
  public:
-  ComputePathToPose(const std::string& name, const bt::NodeConfig& config,
-                    NavNodeContext* context)
+  ComputePathToPose(const std::string& name, const bt::NodeConfig& config, NavNodeContext* context)
       : StatefulActionNode(name, config), context_(&requireContext(context, name)) {}
   static bt::PortsList providedPorts() {
     return withServerPorts(
         {bt::InputPort<msg::PoseStamped>("goal", "Destination to plan to"),
-         bt::InputPort<msg::PoseStamped>("start", "Start pose of the path if overriding current robot pose"),
+         bt::InputPort<msg::PoseStamped>("start",
+                                         "Start pose of the path if overriding current robot pose"),
          bt::InputPort<std::string>("planner_id", std::string(""),
                                     "Mapped name to the planner plugin type to use"),
          bt::OutputPort<msg::Path>("path", "Path created by ComputePathToPose node")});
@@ -193,8 +197,7 @@ class ClearCostmap : public bt::SyncActionNode {
     if (!service.empty() && service.front() != '/') service = "/" + service;
     std::optional<msg::TriggerResponse> response;
     if (mode_ == Mode::kEntire) {
-      response =
-          context_->bus->call<msg::TriggerRequest, msg::TriggerResponse>(service, {});
+      response = context_->bus->call<msg::TriggerRequest, msg::TriggerResponse>(service, {});
     } else {
       const double reset = getInput<double>("reset_distance").value();
       response = context_->bus->call<ClearRegionRequest, msg::TriggerResponse>(
@@ -313,8 +316,8 @@ class CancelNode : public bt::SyncActionNode {
     if constexpr (Which == 0) {
       context_->controller->cancel();
     } else {
-      const BehaviorKind kinds[] = {BehaviorKind::kSpin, BehaviorKind::kBackUp,
-                                    BehaviorKind::kWait, BehaviorKind::kDriveOnHeading};
+      const BehaviorKind kinds[] = {BehaviorKind::kSpin, BehaviorKind::kBackUp, BehaviorKind::kWait,
+                                    BehaviorKind::kDriveOnHeading};
       if (context_->behaviors->kind() == kinds[Which - 1]) context_->behaviors->cancel();
     }
     return NodeStatus::SUCCESS;
@@ -331,8 +334,7 @@ void registerActionNodes(bt::BtFactory& factory, NavNodeContext* context) {
   factory.registerNodeType<FollowPath>("FollowPath", context);
   factory.registerNodeType<BehaviorNode<BehaviorKind::kSpin>>("Spin", context);
   factory.registerNodeType<BehaviorNode<BehaviorKind::kBackUp>>("BackUp", context);
-  factory.registerNodeType<BehaviorNode<BehaviorKind::kDriveOnHeading>>("DriveOnHeading",
-                                                                         context);
+  factory.registerNodeType<BehaviorNode<BehaviorKind::kDriveOnHeading>>("DriveOnHeading", context);
   factory.registerNodeType<BehaviorNode<BehaviorKind::kWait>>("Wait", context);
   using Mode = ClearCostmap::Mode;
   factory.registerNodeType<ClearCostmapNode<Mode::kEntire>>("ClearEntireCostmap", context);

@@ -16,7 +16,8 @@ using bt::NodeStatus;
 /// (nav2_goal_updated_condition; GlobalUpdatedGoal is the same check).
 class GoalUpdated : public bt::ConditionNode {
  public:
-  GoalUpdated(const std::string& name, const bt::NodeConfig& config) : ConditionNode(name, config) {}
+  GoalUpdated(const std::string& name, const bt::NodeConfig& config)
+      : ConditionNode(name, config) {}
   static bt::PortsList providedPorts() { return {}; }
 
  protected:
@@ -114,8 +115,8 @@ class IsBatteryLow : public bt::ConditionNode {
     const auto* battery = context_->bus->latest<msg::BatteryState>(topic);
     const auto min = getInput<double>("min_battery");
     if (battery == nullptr || !min) return NodeStatus::FAILURE;
-    const double value = getInput<bool>("is_voltage").value() ? battery->voltage
-                                                               : battery->percentage / 100.0;
+    const double value =
+        getInput<bool>("is_voltage").value() ? battery->voltage : battery->percentage / 100.0;
     return value <= *min ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
   }
 
@@ -125,8 +126,7 @@ class IsBatteryLow : public bt::ConditionNode {
 
 class IsBatteryCharging : public bt::ConditionNode {
  public:
-  IsBatteryCharging(const std::string& name, const bt::NodeConfig& config,
-                    NavNodeContext* context)
+  IsBatteryCharging(const std::string& name, const bt::NodeConfig& config, NavNodeContext* context)
       : ConditionNode(name, config), context_(&requireContext(context, name)) {}
   static bt::PortsList providedPorts() {
     return {bt::InputPort<std::string>("battery_topic", std::string("/battery_status"),
@@ -139,7 +139,7 @@ class IsBatteryCharging : public bt::ConditionNode {
     if (!topic.empty() && topic.front() != '/') topic = "/" + topic;
     const auto* battery = context_->bus->latest<msg::BatteryState>(topic);
     return battery != nullptr && battery->current > 0.0F ? NodeStatus::SUCCESS
-                                                          : NodeStatus::FAILURE;
+                                                         : NodeStatus::FAILURE;
   }
 
  private:
@@ -149,8 +149,7 @@ class IsBatteryCharging : public bt::ConditionNode {
 /// map -> base_link exists once localization has a pose (nav2_transform_available).
 class TransformAvailable : public bt::ConditionNode {
  public:
-  TransformAvailable(const std::string& name, const bt::NodeConfig& config,
-                     NavNodeContext* context)
+  TransformAvailable(const std::string& name, const bt::NodeConfig& config, NavNodeContext* context)
       : ConditionNode(name, config), context_(&requireContext(context, name)) {}
   static bt::PortsList providedPorts() {
     return {bt::InputPort<std::string>("child", std::string(""), "Child frame for transform"),
@@ -198,7 +197,7 @@ class IsPathValid : public bt::ConditionNode {
     const auto path = getInput<msg::Path>("path");
     if (!path) return NodeStatus::FAILURE;
     return context_->planner->isPathValid(fromPathMsg(*path)) ? NodeStatus::SUCCESS
-                                                               : NodeStatus::FAILURE;
+                                                              : NodeStatus::FAILURE;
   }
 
  private:
@@ -208,7 +207,8 @@ class IsPathValid : public bt::ConditionNode {
 /// SUCCESS once `seconds` passed since the last success (nav2_time_expired_condition).
 class TimeExpired : public bt::ConditionNode {
  public:
-  TimeExpired(const std::string& name, const bt::NodeConfig& config) : ConditionNode(name, config) {}
+  TimeExpired(const std::string& name, const bt::NodeConfig& config)
+      : ConditionNode(name, config) {}
   static bt::PortsList providedPorts() {
     return {bt::InputPort<double>("seconds", 1.0, "Time to check if expired")};
   }
@@ -238,8 +238,9 @@ class PathExpiringTimer : public bt::ConditionNode {
   PathExpiringTimer(const std::string& name, const bt::NodeConfig& config)
       : ConditionNode(name, config) {}
   static bt::PortsList providedPorts() {
-    return {bt::InputPort<double>("seconds", 1.0, "Time to check if expired"),
-            bt::InputPort<msg::Path>("path", "Check if path has been updated to enable timer reset")};
+    return {
+        bt::InputPort<double>("seconds", 1.0, "Time to check if expired"),
+        bt::InputPort<msg::Path>("path", "Check if path has been updated to enable timer reset")};
   }
 
  protected:
@@ -270,10 +271,10 @@ class DistanceTraveled : public bt::ConditionNode {
   DistanceTraveled(const std::string& name, const bt::NodeConfig& config, NavNodeContext* context)
       : ConditionNode(name, config), context_(&requireContext(context, name)) {}
   static bt::PortsList providedPorts() {
-    return {bt::InputPort<double>("distance", 1.0, "Distance to check if passed"),
-            bt::InputPort<std::string>("global_frame", std::string("map"), "reference frame"),
-            bt::InputPort<std::string>("robot_base_frame", std::string("base_link"),
-                                       "Robot frame")};
+    return {
+        bt::InputPort<double>("distance", 1.0, "Distance to check if passed"),
+        bt::InputPort<std::string>("global_frame", std::string("map"), "reference frame"),
+        bt::InputPort<std::string>("robot_base_frame", std::string("base_link"), "Robot frame")};
   }
 
  protected:

@@ -49,8 +49,7 @@ class PipelineSequence : public bt::ControlNode {
 /// the action is retried, up to number_of_retries times (nav2_recovery_node).
 class RecoveryNode : public bt::ControlNode {
  public:
-  RecoveryNode(const std::string& name, const bt::NodeConfig& config)
-      : ControlNode(name, config) {}
+  RecoveryNode(const std::string& name, const bt::NodeConfig& config) : ControlNode(name, config) {}
   static bt::PortsList providedPorts() {
     return {bt::InputPort<int>("number_of_retries", 1, "Number of retries")};
   }

@@ -49,8 +49,7 @@ class RateController : public bt::DecoratorNode {
 /// (nav2_distance_controller).
 class DistanceController : public bt::DecoratorNode {
  public:
-  DistanceController(const std::string& name, const bt::NodeConfig& config,
-                     NavNodeContext* context)
+  DistanceController(const std::string& name, const bt::NodeConfig& config, NavNodeContext* context)
       : DecoratorNode(name, config), context_(&requireContext(context, name)) {}
   static bt::PortsList providedPorts() {
     return {bt::InputPort<double>("distance", 1.0, "Distance"),
@@ -112,10 +111,10 @@ class SpeedController : public bt::DecoratorNode {
     const Pose2D v = context_->robot->velocity();
     double speed = std::hypot(v.x, v.y);
     speed = std::clamp(speed, min_speed, max_speed);
-    const double rate = max_speed > min_speed ? min_rate + (max_rate - min_rate) *
-                                                                (speed - min_speed) /
-                                                                (max_speed - min_speed)
-                                              : max_rate;
+    const double rate =
+        max_speed > min_speed
+            ? min_rate + (max_rate - min_rate) * (speed - min_speed) / (max_speed - min_speed)
+            : max_rate;
     const double period = rate > 0 ? 1.0 / rate : 0.0;
     if (first_time_ || child()->status() == NodeStatus::RUNNING ||
         (now() - start_).seconds() >= period) {

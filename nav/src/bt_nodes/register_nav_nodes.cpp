@@ -33,9 +33,9 @@ msg::PoseStamped convertFromString<msg::PoseStamped>(std::string_view text) {
   msg::PoseStamped out;
   out.header.frame_id = "map";
   if (parts.size() == 3) {
-    out.pose = msg::toPose(Pose2D{convertFromString<double>(parts[0]),
-                                  convertFromString<double>(parts[1]),
-                                  convertFromString<double>(parts[2])});
+    out.pose =
+        msg::toPose(Pose2D{convertFromString<double>(parts[0]), convertFromString<double>(parts[1]),
+                           convertFromString<double>(parts[2])});
     return out;
   }
   if (parts.size() == 9) {
@@ -43,10 +43,9 @@ msg::PoseStamped convertFromString<msg::PoseStamped>(std::string_view text) {
     out.header.frame_id = std::string(trimBlanks(parts[1]));
     out.pose.position = {convertFromString<double>(parts[2]), convertFromString<double>(parts[3]),
                          convertFromString<double>(parts[4])};
-    out.pose.orientation = {convertFromString<double>(parts[5]),
-                            convertFromString<double>(parts[6]),
-                            convertFromString<double>(parts[7]),
-                            convertFromString<double>(parts[8])};
+    out.pose.orientation = {
+        convertFromString<double>(parts[5]), convertFromString<double>(parts[6]),
+        convertFromString<double>(parts[7]), convertFromString<double>(parts[8])};
     return out;
   }
   throw ConversionError("expected a pose 'x;y;theta' or 'stamp;frame;x;y;z;qx;qy;qz;qw', got '" +

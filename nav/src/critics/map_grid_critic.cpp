@@ -1,7 +1,7 @@
 #include "dmsnav/nav/critics/map_grid_critic.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <queue>
 
 namespace dmsnav::nav {
 
@@ -55,40 +55,43 @@ void MapGridCritic::resetGrid() {
 }
 
 void MapGridCritic::propagate(std::vector<Cell> seeds) {
-  // costmap_queue order: cells by their Euclidean distance to the seed they came from.
-  struct Item {
-    int64_t sq{0};
-    int x{0};
-    int y{0};
-    int sx{0};
-    int sy{0};
-    bool operator>(const Item& o) const { return sq > o.sq; }
-  };
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  std::vector<uint8_t> seen(values_.size(), 0);
-  for (const auto& s : seeds) open.push({0, s.x, s.y, s.x, s.y});
+  // costmap_queue order: cells by their Euclidean distance to the seed they came from, kept in
+  // buckets by squared cell distance (exact, and linear time).
   const int sx = costmap_->sizeX();
   const int sy = costmap_->sizeY();
-  while (!open.empty()) {
-    const Item it = open.top();
-    open.pop();
-    const std::size_t idx = costmap_->index(it.x, it.y);
-    if (seen[idx]) continue;
-    seen[idx] = 1;
-    if (isObstacleCost(costmap_->cost(it.x, it.y))) {
-      values_[idx] = obstacle_score_;  // MapGridQueue::validCellToQueue marks obstacles
-      continue;
+  const std::size_t max_sq = static_cast<std::size_t>(sx) * sx + static_cast<std::size_t>(sy) * sy;
+  if (bins_.size() < max_sq + 1) bins_.resize(max_sq + 1);
+  seen_.assign(values_.size(), 0);
+  for (const auto& s : seeds) bins_[0].push_back({s.x, s.y, s.x, s.y});
+  std::size_t pending = seeds.size();
+  for (std::size_t level = 0; level <= max_sq && pending > 0; ++level) {
+    auto& bin = bins_[level];
+    pending -= bin.size();
+    for (std::size_t k = 0; k < bin.size(); ++k) {
+      const QueuedCell it = bin[k];
+      const std::size_t idx = costmap_->index(it.x, it.y);
+      if (seen_[idx]) continue;
+      seen_[idx] = 1;
+      if (isObstacleCost(costmap_->cost(it.x, it.y))) {
+        values_[idx] = obstacle_score_;  // MapGridQueue::validCellToQueue marks obstacles
+        continue;
+      }
+      // propagateManhattanDistances: queued by Euclidean distance, valued by Manhattan distance.
+      values_[idx] = std::abs(it.x - it.sx) + std::abs(it.y - it.sy);
+      const int nbs[4][2] = {
+          {it.x - 1, it.y}, {it.x + 1, it.y}, {it.x, it.y - 1}, {it.x, it.y + 1}};
+      for (const auto& nb : nbs) {
+        if (nb[0] < 0 || nb[1] < 0 || nb[0] >= sx || nb[1] >= sy) continue;
+        if (seen_[costmap_->index(nb[0], nb[1])]) continue;
+        const int dx = nb[0] - it.sx;
+        const int dy = nb[1] - it.sy;
+        // Never into a bucket already passed (a cell behind an obstacle can be nearer).
+        const std::size_t target = std::max(level, static_cast<std::size_t>(dx * dx + dy * dy));
+        bins_[target].push_back({nb[0], nb[1], it.sx, it.sy});
+        ++pending;
+      }
     }
-    // propagateManhattanDistances: queued by Euclidean distance, valued by Manhattan distance.
-    values_[idx] = std::abs(it.x - it.sx) + std::abs(it.y - it.sy);
-    const int nbs[4][2] = {{it.x - 1, it.y}, {it.x + 1, it.y}, {it.x, it.y - 1}, {it.x, it.y + 1}};
-    for (const auto& nb : nbs) {
-      if (nb[0] < 0 || nb[1] < 0 || nb[0] >= sx || nb[1] >= sy) continue;
-      if (seen[costmap_->index(nb[0], nb[1])]) continue;
-      const int64_t dx = nb[0] - it.sx;
-      const int64_t dy = nb[1] - it.sy;
-      open.push({dx * dx + dy * dy, nb[0], nb[1], it.sx, it.sy});
-    }
+    bin.clear();
   }
 }
 

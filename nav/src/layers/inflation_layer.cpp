@@ -153,8 +153,9 @@ void InflationLayer::updateCosts(Costmap2D& master, const CellWindow& window) {
         const int ey = std::abs(y - cell.src_y);
         if (ex > r || ey > r) return;
         if (cached_distances_[static_cast<std::size_t>(ex) * n + ey] > r) return;
-        bins_[static_cast<std::size_t>(ex * ex + ey * ey)].push_back(
-            {x, y, cell.src_x, cell.src_y});
+        // Never into a bucket already passed.
+        const std::size_t target = std::max(level, static_cast<std::size_t>(ex * ex + ey * ey));
+        bins_[target].push_back({x, y, cell.src_x, cell.src_y});
       };
       enqueue(cell.x - 1, cell.y);
       enqueue(cell.x + 1, cell.y);

@@ -27,13 +27,13 @@ msg::OccupancyGrid makeGrid(double width, double height, double resolution,
   return g;
 }
 
-UnicycleSim::UnicycleSim(Bus& bus, const msg::OccupancyGrid& map,
-                         const UnicycleSimOptions& options)
+UnicycleSim::UnicycleSim(Bus& bus, const msg::OccupancyGrid& map, const UnicycleSimOptions& options)
     : bus_(bus),
       map_(map),
       options_(options),
       period_(Duration::fromHz(options.physics_hz)),
-      pose_(options.start) {
+      pose_(options.start),
+      origin_(msg::toPose2D(map.info.origin).position()) {
   bus_.subscribe<msg::Twist>("/cmd_vel", [this](const msg::Twist& t) { cmd_ = t; });
 }
 
@@ -48,9 +48,8 @@ void UnicycleSim::publishStart() {
 
 bool UnicycleSim::occupied(Vec2 p) const {
   const double res = map_.info.resolution;
-  const Pose2D origin = msg::toPose2D(map_.info.origin);
-  const int x = static_cast<int>(std::floor((p.x - origin.x) / res));
-  const int y = static_cast<int>(std::floor((p.y - origin.y) / res));
+  const int x = static_cast<int>(std::floor((p.x - origin_.x) / res));
+  const int y = static_cast<int>(std::floor((p.y - origin_.y) / res));
   if (x < 0 || y < 0 || x >= static_cast<int>(map_.info.width) ||
       y >= static_cast<int>(map_.info.height)) {
     return true;

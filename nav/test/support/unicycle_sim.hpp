@@ -13,8 +13,8 @@ namespace dmsnav::nav::test {
 
 struct UnicycleSimOptions {
   Pose2D start{};
-  double radius{0.2};        ///< m, for contact checks
-  double range_max{3.5};     ///< m (LDS-01)
+  double radius{0.2};     ///< m, for contact checks
+  double range_max{3.5};  ///< m (LDS-01)
   double range_min{0.12};
   int beams{360};
   double physics_hz{100.0};
@@ -48,6 +48,7 @@ class UnicycleSim : public Component {
   UnicycleSimOptions options_;
   Duration period_;
   Pose2D pose_;
+  Vec2 origin_{};
   msg::Twist cmd_{};
   int64_t ticks_{0};
   bool contact_{false};

@@ -44,6 +44,12 @@ class ParamSection {
   std::optional<YamlNode> raw(std::string_view key);
   /// Keys present in any node, in first-seen order.
   std::vector<std::string> keys() const;
+  /// Keys present in nodes that are not the project defaults.
+  std::vector<std::string> userKeys() const;
+
+  /// The name the embedded defaults are parsed under. Their sections for plugins a user file no
+  /// longer lists are not errors; when the defaults are the only node they are checked fully.
+  static constexpr const char* kDefaultsName = "nav2_default.yaml";
   /// Nav2 keys that are accepted and reported as not supported when present.
   void unsupported(std::initializer_list<std::string_view> keys);
   /// Keys whose name starts with `prefix` are accepted and reported (e.g. a critic we lack).

@@ -40,6 +40,14 @@ class MapGridCritic : public TrajectoryCritic {
   bool zero_scale_{false};
   const Costmap2D* costmap_{nullptr};
   std::vector<double> values_;
+  struct QueuedCell {
+    int x{0};
+    int y{0};
+    int sx{0};
+    int sy{0};
+  };
+  std::vector<std::vector<QueuedCell>> bins_;  ///< reused bucket queue
+  std::vector<uint8_t> seen_;
   double obstacle_score_{0.0};
   double unreachable_score_{0.0};
 };
