@@ -1,0 +1,67 @@
+#pragma once
+/// Per-cell statistics of a campaign (summary.json, SPEC 11.1) computed from the results sorted
+/// into the plan's canonical order, so shards merged give exactly a single run's numbers.
+
+#include <array>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dmsnav/eval/campaign_plan.hpp"
+#include "dmsnav/eval/episode.hpp"
+#include "dmsnav/eval/wilson.hpp"
+
+namespace dmsnav::eval {
+
+/// Every outcome in SPEC 10.1 order plus `error`.
+inline constexpr std::array<Outcome, 7> kAllOutcomes{
+    Outcome::kSuccess,    Outcome::kCollision, Outcome::kTimeout, Outcome::kAborted,
+    Outcome::kErrorState, Outcome::kFailed,    Outcome::kError};
+
+/// Mean and sample standard deviation of some values (nothing when there are none).
+struct MeanSd {
+  double mean{0.0};
+  double sd{0.0};  ///< 0 with one value
+  int n{0};
+};
+
+struct CellSummary {
+  CampaignCell cell{};
+  int episodes{0};                                ///< results present (cell.runs when complete)
+  std::array<int, kAllOutcomes.size()> counts{};  ///< indexed like kAllOutcomes
+  int wait_ran{0};
+  std::optional<MeanSd> time_to_goal{};       ///< s, over episodes that reached the goal
+  std::optional<MeanSd> path_length_ratio{};  ///< path_length / shortest_path_length, successes
+  std::optional<double> min_pedestrian_distance{};          ///< m, the smallest over episodes
+  std::optional<MeanSd> episode_min_pedestrian_distance{};  ///< m, per-episode minima
+
+  int count(Outcome outcome) const;
+  double rate(Outcome outcome) const;  ///< 0 when the cell has no episodes
+  std::optional<Interval> interval(Outcome outcome) const;
+  double waitRate() const;
+  std::optional<Interval> waitInterval() const;
+};
+
+struct CampaignSummary {
+  std::string suite{};
+  std::size_t episodes{0};           ///< results present
+  std::size_t expected_episodes{0};  ///< the plan's tasks
+  std::vector<CellSummary> cells{};  ///< the plan's cell order
+  std::vector<SkippedSystem> skipped{};
+  std::vector<EpisodeResult> errors{};  ///< outcome `error`, canonical order
+  std::string shard{};  ///< "I/N" for one shard's report; empty for a whole (or merged) campaign
+};
+
+/// The results that belong to the plan, in canonical (task) order, each episode once (the first
+/// of duplicates wins; results the plan does not own are dropped).
+std::vector<EpisodeResult> canonicalResults(const CampaignPlan& plan,
+                                            std::vector<EpisodeResult> results);
+
+/// `results` must be canonicalResults' output.
+CampaignSummary summarize(const CampaignPlan& plan, const std::vector<EpisodeResult>& results);
+
+/// summary.json; `wall_time` (s) is the only field that may differ between identical campaigns.
+nlohmann::ordered_json summaryToJson(const CampaignSummary& summary, double wall_time);
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,235 @@
+#include "dmsnav/eval/replay_html.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "dmsnav/core/error.hpp"
+#include "dmsnav/eval/result_json.hpp"
+#include "replay_encoding.hpp"
+#include "replay_template.hpp"
+
+namespace dmsnav::eval {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+int64_t centimetres(double metres) { return static_cast<int64_t>(std::llround(metres * 100.0)); }
+
+/// Point lists of every kept frame as two streams: per-frame counts (-1: same as the previous
+/// frame, which plans usually are) and the flattened, delta-coded x, y centimetres.
+class PointStream {
+ public:
+  explicit PointStream(bool reuse_unchanged) : reuse_(reuse_unchanged) {}
+  void add(const std::vector<Vec2>& points, Vec2 relative_to = {}) {
+    if (reuse_ && has_previous_ && points == previous_) {
+      counts_.push_back(-1);
+      return;
+    }
+    counts_.push_back(static_cast<int64_t>(points.size()));
+    for (const Vec2& p : points) {
+      coords_.push_back(centimetres(p.x - relative_to.x));
+      coords_.push_back(centimetres(p.y - relative_to.y));
+    }
+    previous_ = points;
+    has_previous_ = true;
+  }
+  Json json() const {
+    return Json{{"n", encodeIntStream(counts_)}, {"xy", encodeIntStream(coords_)}};
+  }
+
+ private:
+  bool reuse_;
+  bool has_previous_{false};
+  std::vector<Vec2> previous_{};
+  std::vector<int64_t> counts_{};
+  std::vector<int64_t> coords_{};
+};
+
+std::vector<Vec2> thinned(const std::vector<Vec2>& points, std::size_t max_points) {
+  if (max_points == 0 || points.size() <= max_points) return points;
+  std::vector<Vec2> out;
+  const double step = static_cast<double>(points.size()) / static_cast<double>(max_points);
+  for (std::size_t i = 0; i < max_points; ++i) {
+    out.push_back(points[static_cast<std::size_t>(static_cast<double>(i) * step)]);
+  }
+  return out;
+}
+
+std::vector<const ReplayFrame*> keptFrames(const ReplayData& replay, double min_period) {
+  std::vector<const ReplayFrame*> kept;
+  for (std::size_t i = 0; i < replay.frames.size(); ++i) {
+    const ReplayFrame& frame = replay.frames[i];
+    const bool last = i + 1 == replay.frames.size();
+    if (!kept.empty() && !last && frame.t - kept.back()->t < min_period - 1e-9) continue;
+    kept.push_back(&frame);
+  }
+  return kept;
+}
+
+Json gridInfo(const msg::MapMetaData& info) {
+  return Json{{"w", info.width},
+              {"h", info.height},
+              {"res", info.resolution},
+              {"ox", info.origin.position.x},
+              {"oy", info.origin.position.y}};
+}
+
+/// map_server's grey levels: free white, occupied black, unknown grey (nav2_map_server saver).
+Json mapJson(const msg::OccupancyGrid& map) {
+  std::vector<uint8_t> grey(map.data.size());
+  for (std::size_t i = 0; i < map.data.size(); ++i) {
+    const int8_t v = map.data[i];
+    grey[i] = v < 0 ? 205 : static_cast<uint8_t>(std::lround(254.0 - 2.54 * v));
+  }
+  Json json = gridInfo(map.info);
+  json["rle"] = encodeRunLength(grey);
+  return json;
+}
+
+Json framesJson(const std::vector<const ReplayFrame*>& frames, std::size_t max_scan_points) {
+  std::vector<int64_t> t, x, y, theta, costmap;
+  PointStream scan(false), pedestrians(false), global_plan(true), local_plan(true), blobs(false);
+  std::vector<int64_t> track_counts, track_values;
+  for (const ReplayFrame* frame : frames) {
+    t.push_back(static_cast<int64_t>(std::llround(frame->t * 1000.0)));
+    x.push_back(centimetres(frame->robot.x));
+    y.push_back(centimetres(frame->robot.y));
+    theta.push_back(static_cast<int64_t>(std::llround(frame->robot.theta * 1000.0)));
+    scan.add(thinned(frame->scan_points, max_scan_points), frame->robot.position());
+    pedestrians.add(frame->pedestrians);
+    global_plan.add(frame->global_plan);
+    local_plan.add(frame->local_plan);
+    blobs.add(frame->blobs);
+    track_counts.push_back(static_cast<int64_t>(frame->tracks.size()));
+    for (const auto& [centre, velocity] : frame->tracks) {
+      for (double v : {centre.x, centre.y, velocity.x, velocity.y}) {
+        track_values.push_back(centimetres(v));
+      }
+    }
+    costmap.push_back(frame->local_costmap);
+  }
+  return Json{
+      {"count", frames.size()},
+      {"t", encodeIntStream(t)},
+      {"x", encodeIntStream(x)},
+      {"y", encodeIntStream(y)},
+      {"theta", encodeIntStream(theta)},
+      {"scan", scan.json()},
+      {"peds", pedestrians.json()},
+      {"gplan", global_plan.json()},
+      {"lplan", local_plan.json()},
+      {"blobs", blobs.json()},
+      {"tracks", Json{{"n", encodeIntStream(track_counts)}, {"v", encodeIntStream(track_values)}}},
+      {"costmap", encodeIntStream(costmap)}};
+}
+
+Json polygonJson(const Polygon& polygon) {
+  Json points = Json::array();
+  for (const Vec2& p : polygon) points.push_back({centimetres(p.x), centimetres(p.y)});
+  return points;
+}
+
+Json costmapsJson(const ReplayData& replay) {
+  Json out = Json::array();
+  for (const CostmapSnapshot& snapshot : replay.costmaps) {
+    Json json = gridInfo(snapshot.info);
+    json["t"] = snapshot.t;
+    json["layer"] = snapshot.layer;
+    json["rle"] = encodeRunLength(snapshot.data);
+    out.push_back(json);
+  }
+  return out;
+}
+
+Json timelineJson(const ReplayData& replay) {
+  const Json result = toJson(replay.result);
+  const Json events = result["events"];
+  Json transitions = Json::array();
+  for (const TreeTransition& transition : replay.tree_transitions) {
+    transitions.push_back(
+        {transition.t, transition.tree, transition.node, transition.from, transition.to});
+  }
+  return Json{{"events", events}, {"bt", transitions}};
+}
+
+Json replayJson(const ReplayData& replay, const ReplayHtmlOptions& options) {
+  Json json;
+  json["format"] = "dmsnav-replay-1";
+  json["title"] = replay.title;
+  Json result = toJson(replay.result);
+  result.erase("events");
+  json["result"] = result;
+  json["map"] = mapJson(replay.map);
+  json["footprint"] = polygonJson(replay.footprint);
+  json["objects"] = Json::array();
+  for (const Polygon& object : replay.objects) json["objects"].push_back(polygonJson(object));
+  json["ped_radii"] = replay.pedestrian_radii;
+  if (replay.goal) {
+    json["goal"] = {replay.goal->x, replay.goal->y, replay.goal->theta};
+  } else {
+    json["goal"] = nullptr;
+  }
+  json["frames"] =
+      framesJson(keptFrames(replay, options.min_frame_period), options.max_scan_points);
+  json["costmaps"] = costmapsJson(replay);
+  json["timeline"] = timelineJson(replay);
+  return json;
+}
+
+/// JSON inside <script> must not contain "</": a title or message with "</script>" would end it.
+std::string scriptSafe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
+      out += "<\\/";
+      ++i;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string escapeHtml(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string renderReplayHtml(const ReplayData& replay, const ReplayHtmlOptions& options) {
+  const std::string data = scriptSafe(
+      replayJson(replay, options).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  std::string html = kReplayTemplate;
+  auto replace = [&html](const std::string& marker, const std::string& with) {
+    const std::size_t at = html.find(marker);
+    DMSNAV_ASSERT(at != std::string::npos);
+    html.replace(at, marker.size(), with);
+  };
+  replace("@@TITLE@@", escapeHtml(replay.title.empty() ? "dmsnav replay" : replay.title));
+  replace("@@DATA@@", data);
+  return html;
+}
+
+void writeReplayHtml(const ReplayData& replay, const std::filesystem::path& file,
+                     const ReplayHtmlOptions& options) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << renderReplayHtml(replay, options);
+  if (!out) throw InputError(file.string(), 0, "", "a writable replay file", "write failed");
+}
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,402 @@
+#pragma once
+// The replay viewer page. @@TITLE@@ and @@DATA@@ (the replay JSON) are filled in by
+// renderReplayHtml. Everything is inline: no network access, no external scripts or fonts.
+
+namespace dmsnav::eval {
+
+inline constexpr const char* kReplayTemplate = R"HTML(<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<link rel="icon" href="data:,">
+<title>@@TITLE@@</title>
+<style>
+body { font: 13px/1.35 system-ui, sans-serif; margin: 12px; color: #222; background: #fafafa; }
+h1 { font-size: 16px; margin: 0 0 6px; }
+#info span { margin-right: 14px; }
+.outcome-success { color: #1a7f37; font-weight: bold; }
+.outcome-bad { color: #c62828; font-weight: bold; }
+#main { display: flex; gap: 12px; align-items: flex-start; }
+#view { border: 1px solid #999; background: #fff; image-rendering: pixelated; }
+#side { width: 330px; max-height: 640px; overflow: auto; }
+#controls { margin: 6px 0; display: flex; gap: 8px; align-items: center; flex-wrap: wrap; }
+#scrub { width: 420px; }
+#strip { border: 1px solid #ccc; background: #fff; display: block; margin-bottom: 6px; }
+#layers label { margin-right: 10px; white-space: nowrap; }
+table { border-collapse: collapse; width: 100%; }
+td { padding: 1px 4px; border-bottom: 1px solid #eee; vertical-align: top; }
+tr.future { color: #aaa; }
+tr.item { cursor: pointer; }
+.st-RUNNING { color: #e69500; } .st-SUCCESS { color: #1a7f37; } .st-FAILURE { color: #c62828; }
+.st-IDLE { color: #888; }
+h2 { font-size: 13px; margin: 10px 0 4px; }
+</style>
+</head>
+<body>
+<h1 id="title"></h1>
+<div id="info"></div>
+<div id="controls">
+  <button id="play" type="button">Play</button>
+  <input id="scrub" type="range" min="0" max="0" value="0" step="1">
+  <span id="clock"></span>
+  <label>speed <select id="speed">
+    <option value="0.25">0.25x</option><option value="0.5">0.5x</option>
+    <option value="1" selected>1x</option><option value="2">2x</option>
+    <option value="4">4x</option><option value="8">8x</option></select></label>
+</div>
+<canvas id="strip" width="800" height="26"></canvas>
+<div id="layers"></div>
+<div id="main">
+  <canvas id="view" width="800" height="400"></canvas>
+  <div id="side">
+    <h2>Behavior-tree status</h2><table id="bt"></table>
+    <h2>Timeline</h2><table id="timeline"></table>
+  </div>
+</div>
+<script id="replay-data" type="application/json">@@DATA@@</script>
+<script>
+"use strict";
+(function () {
+  const D = JSON.parse(document.getElementById("replay-data").textContent);
+
+  function bytes(text) {
+    const bin = atob(text);
+    const out = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    return out;
+  }
+  // Inverse of encodeIntStream: base64 -> varints -> zigzag -> running sum.
+  function ints(text) {
+    const b = bytes(text);
+    const out = [];
+    let value = 0, scale = 1, previous = 0;
+    for (let i = 0; i < b.length; i++) {
+      value += (b[i] & 127) * scale;
+      if (b[i] & 128) { scale *= 128; continue; }
+      previous += (value % 2 === 1) ? -(value + 1) / 2 : value / 2;
+      out.push(previous);
+      value = 0; scale = 1;
+    }
+    return out;
+  }
+  function runLength(text, n) {
+    const b = bytes(text);
+    const out = new Uint8Array(n);
+    let k = 0;
+    for (let i = 0; i + 1 < b.length; i += 2) { out.fill(b[i], k, k + b[i + 1]); k += b[i + 1]; }
+    return out;
+  }
+  function pointLists(stream, count, origin) {
+    const n = ints(stream.n), xy = ints(stream.xy), out = [];
+    let k = 0, previous = [];
+    for (let f = 0; f < count; f++) {
+      if (n[f] < 0) { out.push(previous); continue; }
+      const points = [];
+      for (let i = 0; i < n[f]; i++) {
+        let x = xy[k++] / 100, y = xy[k++] / 100;
+        if (origin) { x += origin[f][0]; y += origin[f][1]; }
+        points.push([x, y]);
+      }
+      out.push(points);
+      previous = points;
+    }
+    return out;
+  }
+
+  const count = D.frames.count;
+  const T = ints(D.frames.t).map(v => v / 1000);
+  const X = ints(D.frames.x).map(v => v / 100);
+  const Y = ints(D.frames.y).map(v => v / 100);
+  const TH = ints(D.frames.theta).map(v => v / 1000);
+  const robotAt = X.map((x, i) => [x, Y[i]]);
+  const scan = pointLists(D.frames.scan, count, robotAt);
+  const peds = pointLists(D.frames.peds, count, null);
+  const gplan = pointLists(D.frames.gplan, count, null);
+  const lplan = pointLists(D.frames.lplan, count, null);
+  const blobs = pointLists(D.frames.blobs, count, null);
+  const trackN = ints(D.frames.tracks.n), trackV = ints(D.frames.tracks.v).map(v => v / 100);
+  const tracks = [];
+  for (let f = 0, k = 0; f < count; f++) {
+    const list = [];
+    for (let i = 0; i < trackN[f]; i++, k += 4) list.push(trackV.slice(k, k + 4));
+    tracks.push(list);
+  }
+  const footprint = D.footprint.map(p => [p[0] / 100, p[1] / 100]);
+  const objects = D.objects.map(poly => poly.map(p => [p[0] / 100, p[1] / 100]));
+  const endTime = count > 0 ? T[count - 1] : 0;
+
+  // World -> canvas: the map's extent fitted into the canvas.
+  const map = D.map;
+  const view = document.getElementById("view");
+  const ctx = view.getContext("2d");
+  const worldW = Math.max(map.w * map.res, 1), worldH = Math.max(map.h * map.res, 1);
+  const scale = Math.min(900 / worldW, 600 / worldH);
+  view.width = Math.max(200, Math.round(worldW * scale));
+  view.height = Math.max(100, Math.round(worldH * scale));
+  const cx = x => (x - map.ox) * scale;
+  const cy = y => view.height - (y - map.oy) * scale;
+
+  function gridCanvas(grid, colour) {
+    const canvas = document.createElement("canvas");
+    canvas.width = Math.max(grid.w, 1); canvas.height = Math.max(grid.h, 1);
+    if (grid.w === 0 || grid.h === 0) return canvas;
+    const cells = runLength(grid.rle, grid.w * grid.h);
+    const image = canvas.getContext("2d").createImageData(grid.w, grid.h);
+    for (let r = 0; r < grid.h; r++) {
+      for (let c = 0; c < grid.w; c++) {
+        const rgba = colour(cells[r * grid.w + c]);
+        const o = ((grid.h - 1 - r) * grid.w + c) * 4;  // row 0 is the bottom row (ROS)
+        image.data[o] = rgba[0]; image.data[o + 1] = rgba[1];
+        image.data[o + 2] = rgba[2]; image.data[o + 3] = rgba[3];
+      }
+    }
+    canvas.getContext("2d").putImageData(image, 0, 0);
+    return canvas;
+  }
+  const mapCanvas = gridCanvas(map, v => [v, v, v, 255]);
+  // Nav2 costs: 254 lethal, 253 inscribed, 255 unknown, 1..252 inflation.
+  function costColour(v) {
+    if (v === 0) return [0, 0, 0, 0];
+    if (v === 254) return [160, 0, 200, 190];
+    if (v === 253) return [0, 170, 220, 150];
+    if (v === 255) return [90, 90, 90, 40];
+    return [230, 60, 30, Math.round(30 + 120 * v / 252)];
+  }
+  const costmapCanvases = new Map();
+  const layerNames = [...new Set(D.costmaps.map(c => c.layer))];
+
+  const show = { map: true, trail: true, scan: true, peds: true, gplan: true, lplan: true,
+                 tracks: true, blobs: true, footprint: true };
+  layerNames.forEach(name => { show["costmap:" + name] = name !== "global"; });
+  const labels = { map: "map", trail: "trail", scan: "LIDAR", peds: "pedestrians",
+                   gplan: "global plan", lplan: "local plan", tracks: "tracks", blobs: "blobs",
+                   footprint: "robot" };
+  layerNames.forEach(name => { labels["costmap:" + name] = name + " costmap"; });
+  const layersDiv = document.getElementById("layers");
+  Object.keys(show).forEach(key => {
+    const label = document.createElement("label");
+    const box = document.createElement("input");
+    box.type = "checkbox"; box.checked = show[key]; box.dataset.layer = key;
+    box.addEventListener("change", () => { show[key] = box.checked; draw(); });
+    label.appendChild(box);
+    label.appendChild(document.createTextNode(" " + labels[key]));
+    layersDiv.appendChild(label);
+  });
+
+  function polyline(points, colour, width) {
+    if (points.length < 2) return;
+    ctx.strokeStyle = colour; ctx.lineWidth = width; ctx.beginPath();
+    ctx.moveTo(cx(points[0][0]), cy(points[0][1]));
+    for (let i = 1; i < points.length; i++) ctx.lineTo(cx(points[i][0]), cy(points[i][1]));
+    ctx.stroke();
+  }
+  function polygon(points, fill, stroke) {
+    if (points.length < 2) return;
+    ctx.beginPath();
+    ctx.moveTo(cx(points[0][0]), cy(points[0][1]));
+    for (let i = 1; i < points.length; i++) ctx.lineTo(cx(points[i][0]), cy(points[i][1]));
+    ctx.closePath();
+    if (fill) { ctx.fillStyle = fill; ctx.fill(); }
+    if (stroke) { ctx.strokeStyle = stroke; ctx.lineWidth = 1.5; ctx.stroke(); }
+  }
+  function arrow(x, y, dx, dy, colour) {
+    const x1 = cx(x), y1 = cy(y), x2 = cx(x + dx), y2 = cy(y + dy);
+    ctx.strokeStyle = colour; ctx.lineWidth = 2; ctx.beginPath();
+    ctx.moveTo(x1, y1); ctx.lineTo(x2, y2); ctx.stroke();
+    const a = Math.atan2(y2 - y1, x2 - x1);
+    ctx.beginPath(); ctx.moveTo(x2, y2);
+    ctx.lineTo(x2 - 7 * Math.cos(a - 0.4), y2 - 7 * Math.sin(a - 0.4));
+    ctx.lineTo(x2 - 7 * Math.cos(a + 0.4), y2 - 7 * Math.sin(a + 0.4));
+    ctx.closePath(); ctx.fillStyle = colour; ctx.fill();
+  }
+  function latestCostmap(layer, t) {
+    let best = -1;
+    D.costmaps.forEach((c, i) => { if (c.layer === layer && c.t <= t + 1e-9) best = i; });
+    return best;
+  }
+  function drawCostmap(index) {
+    if (!costmapCanvases.has(index)) costmapCanvases.set(index, gridCanvas(D.costmaps[index], costColour));
+    const c = D.costmaps[index];
+    ctx.drawImage(costmapCanvases.get(index), cx(c.ox), cy(c.oy + c.h * c.res),
+                  c.w * c.res * scale, c.h * c.res * scale);
+  }
+
+  let frame = 0, playing = false, simTime = 0, lastWall = null, speed = 1;
+
+  function draw() {
+    ctx.imageSmoothingEnabled = false;
+    ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, view.width, view.height);
+    if (show.map) ctx.drawImage(mapCanvas, 0, 0, view.width, view.height);
+    if (count === 0) return;
+    const t = T[frame];
+    layerNames.forEach(name => {
+      if (!show["costmap:" + name]) return;
+      const index = latestCostmap(name, t);
+      if (index >= 0) drawCostmap(index);
+    });
+    objects.forEach(poly => polygon(poly, "rgba(139,90,43,0.55)", "#6d4c2b"));
+    if (D.goal) {
+      ctx.strokeStyle = "#1a7f37"; ctx.lineWidth = 3;
+      const gx = cx(D.goal[0]), gy = cy(D.goal[1]);
+      ctx.beginPath(); ctx.moveTo(gx - 8, gy - 8); ctx.lineTo(gx + 8, gy + 8);
+      ctx.moveTo(gx - 8, gy + 8); ctx.lineTo(gx + 8, gy - 8); ctx.stroke();
+    }
+    if (show.gplan) polyline(gplan[frame], "#2e7d32", 2);
+    if (show.lplan) polyline(lplan[frame], "#1565c0", 3);
+    if (show.trail) polyline(robotAt.slice(0, frame + 1), "rgba(60,60,60,0.6)", 1.5);
+    if (show.scan) {
+      ctx.fillStyle = "#e53935";
+      scan[frame].forEach(p => ctx.fillRect(cx(p[0]) - 1.5, cy(p[1]) - 1.5, 3, 3));
+    }
+    if (show.peds) {
+      peds[frame].forEach((p, i) => {
+        const r = (D.ped_radii[i] || 0.15) * scale;
+        ctx.beginPath(); ctx.arc(cx(p[0]), cy(p[1]), r, 0, 2 * Math.PI);
+        ctx.fillStyle = "rgba(255,152,0,0.8)"; ctx.fill();
+        ctx.strokeStyle = "#e65100"; ctx.lineWidth = 1; ctx.stroke();
+      });
+    }
+    if (show.blobs) {
+      ctx.strokeStyle = "#8e24aa"; ctx.lineWidth = 2;
+      blobs[frame].forEach(p => {
+        const x = cx(p[0]), y = cy(p[1]);
+        ctx.beginPath(); ctx.moveTo(x - 5, y); ctx.lineTo(x + 5, y);
+        ctx.moveTo(x, y - 5); ctx.lineTo(x, y + 5); ctx.stroke();
+      });
+    }
+    if (show.tracks) {
+      tracks[frame].forEach(tr => {
+        ctx.beginPath(); ctx.arc(cx(tr[0]), cy(tr[1]), 6, 0, 2 * Math.PI);
+        ctx.strokeStyle = "#6a1b9a"; ctx.lineWidth = 2; ctx.stroke();
+        arrow(tr[0], tr[1], tr[2], tr[3], "#6a1b9a");  // 1 s of motion
+      });
+    }
+    if (show.footprint) {
+      const c = Math.cos(TH[frame]), s = Math.sin(TH[frame]);
+      const shape = footprint.map(p => [X[frame] + c * p[0] - s * p[1], Y[frame] + s * p[0] + c * p[1]]);
+      polygon(shape, "rgba(33,150,243,0.45)", "#0d47a1");
+      polyline([[X[frame], Y[frame]], [X[frame] + 0.25 * c, Y[frame] + 0.25 * s]], "#0d47a1", 2);
+    }
+    updateSide(t);
+    drawStrip(t);
+  }
+
+  // The strip: one tick per event (red: faults and collisions) and tree transition, and the cursor.
+  const strip = document.getElementById("strip");
+  const sctx = strip.getContext("2d");
+  const sx = t => endTime > 0 ? 4 + (strip.width - 8) * t / endTime : 4;
+  function drawStrip(t) {
+    sctx.fillStyle = "#fff"; sctx.fillRect(0, 0, strip.width, strip.height);
+    D.timeline.bt.forEach(b => {
+      sctx.fillStyle = b[4] === "FAILURE" ? "#ef9a9a" : "#c5cae9";
+      sctx.fillRect(sx(b[0]), 14, 1, 10);
+    });
+    D.timeline.events.forEach(e => {
+      sctx.fillStyle = /fault|collision|contact|error/.test(e.type) ? "#c62828" : "#2e7d32";
+      sctx.fillRect(sx(e.t) - 1, 2, 3, 11);
+    });
+    sctx.fillStyle = "#000"; sctx.fillRect(sx(t) - 1, 0, 2, strip.height);
+  }
+  strip.addEventListener("click", ev => {
+    const rect = strip.getBoundingClientRect();
+    seekTime((ev.clientX - rect.left - 4) / (rect.width - 8) * endTime);
+  });
+
+  const btTable = document.getElementById("bt");
+  const timeline = document.getElementById("timeline");
+  const rows = [];
+  function text(e) {
+    return Object.keys(e).filter(k => k !== "t").map(k => k === "type" ? e[k] : k + "=" + e[k]).join(" ");
+  }
+  D.timeline.events.forEach(e => rows.push({ t: e.t, what: text(e) }));
+  D.timeline.bt.forEach(b => rows.push({ t: b[0], what: b[1] + ": " + b[2] + " " + b[3] + " \u2192 " + b[4] }));
+  rows.sort((a, b) => a.t - b.t);
+  rows.forEach(r => {
+    const tr = document.createElement("tr");
+    tr.className = "item";
+    const a = document.createElement("td"); a.textContent = r.t.toFixed(2);
+    const b = document.createElement("td"); b.textContent = r.what;
+    tr.appendChild(a); tr.appendChild(b);
+    tr.addEventListener("click", () => seekTime(r.t));
+    timeline.appendChild(tr);
+    r.row = tr;
+  });
+  function updateSide(t) {
+    rows.forEach(r => { r.row.classList.toggle("future", r.t > t + 1e-9); });
+    const status = new Map();
+    D.timeline.bt.forEach(b => { if (b[0] <= t + 1e-9) status.set(b[1] + ": " + b[2], b[4]); });
+    btTable.textContent = "";
+    [...status.keys()].sort().forEach(key => {
+      const tr = document.createElement("tr");
+      const a = document.createElement("td"); a.textContent = key;
+      const b = document.createElement("td"); b.textContent = status.get(key);
+      b.className = "st-" + status.get(key);
+      tr.appendChild(a); tr.appendChild(b); btTable.appendChild(tr);
+    });
+    document.getElementById("clock").textContent =
+      "t = " + t.toFixed(2) + " s / " + endTime.toFixed(2) + " s  (frame " + (frame + 1) + "/" + count + ")";
+  }
+
+  const scrub = document.getElementById("scrub");
+  scrub.max = String(Math.max(count - 1, 0));
+  function seekFrame(i) {
+    frame = Math.max(0, Math.min(count - 1, i | 0));
+    simTime = count > 0 ? T[frame] : 0;
+    scrub.value = String(frame);
+    draw();
+  }
+  function seekTime(t) {
+    let i = 0;
+    while (i + 1 < count && T[i + 1] <= t + 1e-9) i++;
+    seekFrame(i);
+  }
+  scrub.addEventListener("input", () => { seekFrame(Number(scrub.value)); });
+  const playButton = document.getElementById("play");
+  function setPlaying(on) {
+    playing = on && count > 1;
+    playButton.textContent = playing ? "Pause" : "Play";
+    lastWall = null;
+    if (playing) {
+      if (frame >= count - 1) seekFrame(0);
+      requestAnimationFrame(step);
+    }
+  }
+  function step(now) {
+    if (!playing) return;
+    if (lastWall !== null) simTime += (now - lastWall) / 1000 * speed;
+    lastWall = now;
+    let i = frame;
+    while (i + 1 < count && T[i + 1] <= simTime) i++;
+    if (i !== frame) { frame = i; scrub.value = String(frame); draw(); }
+    if (frame >= count - 1) { setPlaying(false); return; }
+    requestAnimationFrame(step);
+  }
+  playButton.addEventListener("click", () => setPlaying(!playing));
+  document.getElementById("speed").addEventListener("change", ev => { speed = Number(ev.target.value); });
+  document.addEventListener("keydown", ev => {
+    if (ev.key === " ") { ev.preventDefault(); setPlaying(!playing); }
+    if (ev.key === "ArrowRight") seekFrame(frame + 1);
+    if (ev.key === "ArrowLeft") seekFrame(frame - 1);
+  });
+
+  const result = D.result;
+  document.getElementById("title").textContent = D.title || "dmsnav replay";
+  const info = document.getElementById("info");
+  [["scenario", result.scenario], ["system", result.system], ["seed", result.seed],
+   ["outcome", result.outcome]].forEach(([k, v]) => {
+    const span = document.createElement("span");
+    span.textContent = k + ": " + v;
+    if (k === "outcome") span.className = v === "success" ? "outcome-success" : "outcome-bad";
+    info.appendChild(span);
+  });
+  strip.width = view.width;
+  window.dmsnavReplay = { count: count, seek: seekFrame, frame: () => frame, play: setPlaying };
+  seekFrame(0);
+})();
+</script>
+</body>
+</html>
+)HTML";
+
+}  // namespace dmsnav::eval

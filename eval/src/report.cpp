@@ -1,0 +1,212 @@
+#include "dmsnav/eval/report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace dmsnav::eval {
+namespace {
+
+std::string percent(double fraction) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%.0f", fraction * 100.0);
+  return text;
+}
+
+std::string fixed(double value, int digits) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+std::string meanSdText(const std::optional<MeanSd>& value, int digits) {
+  if (!value) return "–";
+  return fixed(value->mean, digits) + " ± " + fixed(value->sd, digits);
+}
+
+const CellSummary* findCell(const CampaignSummary& summary, const std::string& scenario,
+                            const std::string& system) {
+  for (const CellSummary& cell : summary.cells) {
+    if (cell.cell.scenario == scenario && cell.cell.system == system) return &cell;
+  }
+  return nullptr;
+}
+
+bool isSkipped(const CampaignSummary& summary, const std::string& system) {
+  for (const SkippedSystem& skipped : summary.skipped) {
+    if (skipped.name == system) return true;
+  }
+  return false;
+}
+
+/// A rate of one system in a thesis-shaped table: the value, "skipped" or "–" (not run).
+std::string systemRate(const CampaignSummary& summary, const std::string& scenario,
+                       const std::string& system, Outcome outcome, bool wait = false) {
+  const CellSummary* cell = findCell(summary, scenario, system);
+  if (cell == nullptr) return isSkipped(summary, system) ? "skipped" : "–";
+  return formatRate(wait ? cell->wait_ran : cell->count(outcome), cell->episodes);
+}
+
+std::string runsOf(const CampaignSummary& summary, const std::string& scenario) {
+  std::string out;
+  for (const char* system : {"std", "dms"}) {
+    const CellSummary* cell = findCell(summary, scenario, system);
+    out += (out.empty() ? "" : " / ") + (cell ? std::to_string(cell->episodes) : std::string("–"));
+  }
+  return out;
+}
+
+bool anyCell(const CampaignSummary& summary, const std::string& scenario) {
+  for (const CellSummary& cell : summary.cells) {
+    if (cell.cell.scenario == scenario) return true;
+  }
+  return false;
+}
+
+void writeTable7(std::ostream& out, const CampaignSummary& summary) {
+  bool any = false;
+  for (const Table7Reference& row : table7Reference()) any = any || anyCell(summary, row.test);
+  if (!any) return;
+  out << "## Fault scenarios (thesis Table 7)\n\n"
+      << "Success rate with 95% Wilson interval; thesis: its Table 7 (std vs dms, its runs).\n\n"
+      << "| test | runs std / dms | success std | success dms | thesis std vs dms |\n"
+      << "|---|---|---|---|---|\n";
+  for (const Table7Reference& row : table7Reference()) {
+    if (!anyCell(summary, row.test)) continue;
+    out << "| " << row.test << " | " << runsOf(summary, row.test) << " | "
+        << systemRate(summary, row.test, "std", Outcome::kSuccess) << " | "
+        << systemRate(summary, row.test, "dms", Outcome::kSuccess) << " | " << row.std_success
+        << "% vs " << row.dms_success << "% (" << row.runs << ") |\n";
+  }
+  out << "\n";
+}
+
+void writeTable9(std::ostream& out, const CampaignSummary& summary) {
+  bool any = false;
+  for (const Table9Reference& row : table9Reference()) {
+    any = any || anyCell(summary, std::string("dynamic_world_peds_") + row.speed);
+  }
+  if (!any) return;
+  out << "## Moving pedestrians (thesis Table 9)\n\n"
+      << "dynamic_world, rates with 95% Wilson intervals; thesis: its Table 9 (std vs dms, 25 "
+         "runs).\n\n"
+      << "| ped speed m/s | runs std / dms | success std | success dms | thesis | wait std | "
+         "wait dms | thesis | collision std | collision dms | thesis |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Table9Reference& row : table9Reference()) {
+    const std::string name = std::string("dynamic_world_peds_") + row.speed;
+    if (!anyCell(summary, name)) continue;
+    auto thesis = [](const int(&value)[2]) {
+      return std::to_string(value[0]) + " vs " + std::to_string(value[1]);
+    };
+    out << "| " << row.speed << " | " << runsOf(summary, name) << " | "
+        << systemRate(summary, name, "std", Outcome::kSuccess) << " | "
+        << systemRate(summary, name, "dms", Outcome::kSuccess) << " | " << thesis(row.success)
+        << " | " << systemRate(summary, name, "std", Outcome::kSuccess, true) << " | "
+        << systemRate(summary, name, "dms", Outcome::kSuccess, true) << " | " << thesis(row.wait)
+        << " | " << systemRate(summary, name, "std", Outcome::kCollision) << " | "
+        << systemRate(summary, name, "dms", Outcome::kCollision) << " | " << thesis(row.collision)
+        << " |\n";
+  }
+  out << "\n";
+}
+
+void writeCells(std::ostream& out, const CampaignSummary& summary) {
+  out << "## All cells\n\n"
+      << "Rates with 95% Wilson intervals. Time to goal over episodes that reached it (mean ± "
+         "sd); path ratio = path length / shortest collision-free path, over successes; "
+         "pedestrian distance from the footprint, smallest over all episodes / mean of the "
+         "per-episode minima.\n\n"
+      << "| scenario | system | runs | success | wait | collision | timeout | aborted | "
+         "error_state | failed | error | time to goal s | path ratio | min ped dist m |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CellSummary& cell : summary.cells) {
+    out << "| " << cell.cell.scenario << " | " << cell.cell.system << " | " << cell.episodes;
+    if (cell.episodes != cell.cell.runs) out << " of " << cell.cell.runs;
+    out << " | " << formatRate(cell.count(Outcome::kSuccess), cell.episodes) << " | "
+        << formatRate(cell.wait_ran, cell.episodes) << " | "
+        << formatRate(cell.count(Outcome::kCollision), cell.episodes) << " | "
+        << formatRate(cell.count(Outcome::kTimeout), cell.episodes);
+    for (Outcome outcome :
+         {Outcome::kAborted, Outcome::kErrorState, Outcome::kFailed, Outcome::kError}) {
+      out << " | " << cell.count(outcome);
+    }
+    out << " | " << meanSdText(cell.time_to_goal, 1) << " | "
+        << meanSdText(cell.path_length_ratio, 2) << " | ";
+    if (cell.min_pedestrian_distance) {
+      out << fixed(*cell.min_pedestrian_distance, 2) << " / "
+          << fixed(cell.episode_min_pedestrian_distance->mean, 2);
+    } else {
+      out << "–";
+    }
+    out << " |\n";
+  }
+  out << "\n";
+}
+
+void writeErrors(std::ostream& out, const CampaignSummary& summary) {
+  if (summary.errors.empty()) return;
+  constexpr std::size_t kShown = 50;
+  out << "## Episodes that ended in `error`\n\n"
+      << "Each can be rerun alone with `dmsnav run SCENARIO --system SYSTEM --seed SEED`.\n\n"
+      << "| scenario | system | seed | message |\n|---|---|---|---|\n";
+  for (std::size_t i = 0; i < summary.errors.size() && i < kShown; ++i) {
+    const EpisodeResult& error = summary.errors[i];
+    std::string message = error.error_message;
+    for (char& c : message) {
+      if (c == '|' || c == '\n') c = ' ';
+    }
+    out << "| " << error.scenario << " | " << error.system << " | " << error.seed << " | "
+        << message << " |\n";
+  }
+  if (summary.errors.size() > kShown) {
+    out << "\n…and " << summary.errors.size() - kShown << " more in summary.json.\n";
+  }
+  out << "\n";
+}
+
+void writeHeader(std::ostream& out, const CampaignSummary& summary) {
+  out << "# dmsnav evaluation: " << summary.suite << "\n\n";
+  if (!summary.shard.empty()) {
+    out << "Shard " << summary.shard << " only: `dmsnav merge` combines the shards.\n\n";
+  }
+  out << summary.episodes << " episodes";
+  if (summary.episodes != summary.expected_episodes) {
+    out << " of " << summary.expected_episodes << " planned ("
+        << summary.expected_episodes - summary.episodes << " missing: the campaign is incomplete)";
+  }
+  out << ".\n\n";
+  for (const SkippedSystem& skipped : summary.skipped) {
+    out << "> **Note:** system `" << skipped.name << "` was skipped: " << skipped.reason
+        << ". Its columns read `skipped`.\n\n";
+  }
+}
+
+}  // namespace
+
+std::string formatRate(int count, int trials) {
+  if (trials <= 0) return "–";
+  const std::optional<Interval> interval = wilsonInterval(count, trials);
+  return percent(static_cast<double>(count) / trials) + "% [" + percent(interval->low) + "–" +
+         percent(interval->high) + "]";
+}
+
+std::string renderReport(const CampaignSummary& summary, const std::vector<PlotFile>& plots) {
+  std::ostringstream out;
+  writeHeader(out, summary);
+  writeTable7(out, summary);
+  writeTable9(out, summary);
+  if (!plots.empty()) {
+    out << "## Plots\n\n";
+    for (const PlotFile& plot : plots) {
+      out << "[" << plot.title << "](" << plot.name << ")\n\n![" << plot.title << "](" << plot.name
+          << ")\n\n";
+    }
+  }
+  writeCells(out, summary);
+  writeErrors(out, summary);
+  return out.str();
+}
+
+}  // namespace dmsnav::eval

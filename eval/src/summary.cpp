@@ -1,0 +1,180 @@
+#include "dmsnav/eval/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace dmsnav::eval {
+namespace {
+
+std::size_t outcomeIndex(Outcome outcome) {
+  for (std::size_t i = 0; i < kAllOutcomes.size(); ++i) {
+    if (kAllOutcomes[i] == outcome) return i;
+  }
+  return kAllOutcomes.size() - 1;
+}
+
+/// Two-pass mean and sample deviation, summed in canonical order (reproducible to the bit).
+std::optional<MeanSd> meanSd(const std::vector<double>& values) {
+  if (values.empty()) return std::nullopt;
+  MeanSd out;
+  out.n = static_cast<int>(values.size());
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  out.mean = sum / static_cast<double>(values.size());
+  if (values.size() > 1) {
+    double squares = 0.0;
+    for (double v : values) squares += (v - out.mean) * (v - out.mean);
+    out.sd = std::sqrt(squares / static_cast<double>(values.size() - 1));
+  }
+  return out;
+}
+
+struct CellValues {
+  std::vector<double> time_to_goal, path_ratio, ped_distance;
+};
+
+void accumulate(CellSummary& cell, CellValues& values, const EpisodeResult& result) {
+  ++cell.episodes;
+  ++cell.counts[outcomeIndex(result.outcome)];
+  const EpisodeMetrics& m = result.metrics;
+  if (m.wait_ran) ++cell.wait_ran;
+  if (m.time_to_goal) values.time_to_goal.push_back(*m.time_to_goal);
+  if (result.outcome == Outcome::kSuccess && m.shortest_path_length &&
+      *m.shortest_path_length > 0.0) {
+    values.path_ratio.push_back(m.path_length / *m.shortest_path_length);
+  }
+  if (m.min_pedestrian_distance) values.ped_distance.push_back(*m.min_pedestrian_distance);
+}
+
+nlohmann::ordered_json intervalJson(const std::optional<Interval>& interval) {
+  if (!interval) return nullptr;
+  return nlohmann::ordered_json::array({interval->low, interval->high});
+}
+
+nlohmann::ordered_json meanJson(const std::optional<MeanSd>& value) {
+  if (!value) return nullptr;
+  return value->mean;
+}
+
+nlohmann::ordered_json cellJson(const CellSummary& cell) {
+  nlohmann::ordered_json json;
+  json["scenario"] = cell.cell.scenario;
+  json["system"] = cell.cell.system;
+  json["runs"] = cell.episodes;
+  nlohmann::ordered_json counts;
+  for (Outcome outcome : kAllOutcomes) counts[outcomeName(outcome)] = cell.count(outcome);
+  json["counts"] = counts;
+  json["wait_ran"] = cell.wait_ran;
+  json["success_rate"] = cell.rate(Outcome::kSuccess);
+  json["success_ci95"] = intervalJson(cell.interval(Outcome::kSuccess));
+  json["collision_rate"] = cell.rate(Outcome::kCollision);
+  json["collision_ci95"] = intervalJson(cell.interval(Outcome::kCollision));
+  json["wait_rate"] = cell.waitRate();
+  json["wait_ci95"] = intervalJson(cell.waitInterval());
+  json["mean_time_to_goal"] = meanJson(cell.time_to_goal);
+  json["sd_time_to_goal"] = cell.time_to_goal ? nlohmann::ordered_json(cell.time_to_goal->sd)
+                                              : nlohmann::ordered_json(nullptr);
+  json["mean_path_length_ratio"] = meanJson(cell.path_length_ratio);
+  json["min_pedestrian_distance"] = cell.min_pedestrian_distance
+                                        ? nlohmann::ordered_json(*cell.min_pedestrian_distance)
+                                        : nlohmann::ordered_json(nullptr);
+  json["mean_min_pedestrian_distance"] = meanJson(cell.episode_min_pedestrian_distance);
+  json["planned_runs"] = cell.cell.runs;
+  return json;
+}
+
+}  // namespace
+
+int CellSummary::count(Outcome outcome) const { return counts[outcomeIndex(outcome)]; }
+
+double CellSummary::rate(Outcome outcome) const {
+  return episodes == 0 ? 0.0 : static_cast<double>(count(outcome)) / episodes;
+}
+
+std::optional<Interval> CellSummary::interval(Outcome outcome) const {
+  return wilsonInterval(count(outcome), episodes);
+}
+
+double CellSummary::waitRate() const {
+  return episodes == 0 ? 0.0 : static_cast<double>(wait_ran) / episodes;
+}
+
+std::optional<Interval> CellSummary::waitInterval() const {
+  return wilsonInterval(wait_ran, episodes);
+}
+
+std::vector<EpisodeResult> canonicalResults(const CampaignPlan& plan,
+                                            std::vector<EpisodeResult> results) {
+  std::map<EpisodeKey, std::size_t> index_of;
+  for (const EpisodeTask& task : plan.tasks) {
+    index_of.emplace(EpisodeKey{task.scenario, task.system, task.seed}, task.index);
+  }
+  std::vector<std::optional<EpisodeResult>> slots(plan.tasks.size());
+  for (EpisodeResult& result : results) {
+    auto it = index_of.find(EpisodeKey{result.scenario, result.system, result.seed});
+    if (it == index_of.end() || slots[it->second]) continue;
+    slots[it->second] = std::move(result);
+  }
+  std::vector<EpisodeResult> out;
+  for (auto& slot : slots) {
+    if (slot) out.push_back(std::move(*slot));
+  }
+  return out;
+}
+
+CampaignSummary summarize(const CampaignPlan& plan, const std::vector<EpisodeResult>& results) {
+  CampaignSummary summary;
+  summary.suite = plan.suite;
+  summary.expected_episodes = plan.tasks.size();
+  summary.episodes = results.size();
+  summary.skipped = plan.skipped;
+  std::map<std::pair<std::string, std::string>, std::size_t> cell_of;
+  for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+    summary.cells.push_back(CellSummary{plan.cells[c]});
+    cell_of[{plan.cells[c].scenario, plan.cells[c].system}] = c;
+  }
+  std::vector<CellValues> values(plan.cells.size());
+  for (const EpisodeResult& result : results) {
+    auto it = cell_of.find({result.scenario, result.system});
+    if (it == cell_of.end()) continue;
+    accumulate(summary.cells[it->second], values[it->second], result);
+    if (result.outcome == Outcome::kError) summary.errors.push_back(result);
+  }
+  for (std::size_t c = 0; c < plan.cells.size(); ++c) {
+    CellSummary& cell = summary.cells[c];
+    cell.time_to_goal = meanSd(values[c].time_to_goal);
+    cell.path_length_ratio = meanSd(values[c].path_ratio);
+    cell.episode_min_pedestrian_distance = meanSd(values[c].ped_distance);
+    if (!values[c].ped_distance.empty()) {
+      cell.min_pedestrian_distance =
+          *std::min_element(values[c].ped_distance.begin(), values[c].ped_distance.end());
+    }
+  }
+  return summary;
+}
+
+nlohmann::ordered_json summaryToJson(const CampaignSummary& summary, double wall_time) {
+  nlohmann::ordered_json json;
+  json["suite"] = summary.suite;
+  json["wall_time"] = wall_time;
+  json["episodes"] = summary.episodes;
+  json["expected_episodes"] = summary.expected_episodes;
+  if (!summary.shard.empty()) json["shard"] = summary.shard;
+  json["skipped_systems"] = nlohmann::ordered_json::array();
+  for (const SkippedSystem& skipped : summary.skipped) {
+    json["skipped_systems"].push_back({{"name", skipped.name}, {"reason", skipped.reason}});
+  }
+  json["cells"] = nlohmann::ordered_json::array();
+  for (const CellSummary& cell : summary.cells) json["cells"].push_back(cellJson(cell));
+  json["errors"] = nlohmann::ordered_json::array();
+  for (const EpisodeResult& error : summary.errors) {
+    json["errors"].push_back({{"scenario", error.scenario},
+                              {"system", error.system},
+                              {"seed", error.seed},
+                              {"message", error.error_message}});
+  }
+  return json;
+}
+
+}  // namespace dmsnav::eval

@@ -1,0 +1,146 @@
+#include "dmsnav/eval/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/fake_campaign.hpp"
+
+namespace dmsnav::eval {
+namespace {
+
+EpisodeResult episode(const std::string& scenario, const std::string& system, uint64_t seed,
+                      Outcome outcome, bool wait = false) {
+  EpisodeResult result;
+  result.scenario = scenario;
+  result.system = system;
+  result.seed = seed;
+  result.outcome = outcome;
+  result.metrics.wait_ran = wait;
+  result.metrics.path_length = 10.0;
+  result.metrics.shortest_path_length = 8.0;
+  if (outcome == Outcome::kSuccess) result.metrics.time_to_goal = 40.0 + seed % 3;
+  result.metrics.min_pedestrian_distance = 0.1 * static_cast<double>(seed % 5);
+  return result;
+}
+
+/// 25 std episodes at 0.75 m/s: 16 successes, 9 collisions (the thesis' 64 / 36).
+std::vector<EpisodeResult> table9Results(const CampaignPlan& plan) {
+  std::vector<EpisodeResult> results;
+  int k = 0;
+  for (const EpisodeTask& task : plan.tasks) {
+    const Outcome outcome = k++ < 16 ? Outcome::kSuccess : Outcome::kCollision;
+    results.push_back(episode(task.scenario, task.system, task.seed, outcome, k % 5 == 0));
+  }
+  return results;
+}
+
+CampaignPlan table9Plan() {
+  CampaignPlan plan = testing::makePlan("table9", {{"dynamic_world_peds_0.75", "std", 25, "0.75"}});
+  plan.skipped.push_back({"dms", "not built into this dmsnav yet"});
+  return plan;
+}
+
+TEST(Report, FormatsARateWithItsWilsonInterval) {
+  EXPECT_EQ(formatRate(16, 25), "64% [45–80]");
+  EXPECT_EQ(formatRate(0, 5), "0% [0–43]");
+  EXPECT_EQ(formatRate(0, 0), "–");
+}
+
+TEST(Report, Table9HasStdAndDmsSideBySideAndTheThesisNumbers) {
+  const CampaignPlan plan = table9Plan();
+  const CampaignSummary summary = summarize(plan, canonicalResults(plan, table9Results(plan)));
+  const std::string report = renderReport(summary, {});
+  EXPECT_NE(report.find("thesis Table 9"), std::string::npos);
+  EXPECT_NE(report.find("| 0.75 | 25 / – | 64% [45–80] | skipped | 64 vs 72 |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("36% [20–55] | skipped | 36 vs 28 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("system `dms` was skipped"), std::string::npos);
+  EXPECT_EQ(report.find("thesis Table 7"), std::string::npos);
+}
+
+TEST(Report, Table7ListsTheThesisTestNames) {
+  const CampaignPlan plan =
+      testing::makePlan("table7", {{"lidar_1", "std", 5}, {"collision_2", "std", 10}});
+  std::vector<EpisodeResult> results;
+  for (const EpisodeTask& task : plan.tasks) {
+    results.push_back(episode(task.scenario, task.system, task.seed, Outcome::kAborted));
+  }
+  const std::string report = renderReport(summarize(plan, canonicalResults(plan, results)), {});
+  EXPECT_NE(report.find("| lidar_1 | 5 / – | 0% [0–43] | – | 0% vs 100% (5) |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| collision_2 | 10 / – | 0% [0–28] | – | 0% vs 60% (10) |"),
+            std::string::npos);
+}
+
+TEST(Report, CellsShowTimePathRatioAndPedestrianDistance) {
+  const CampaignPlan plan = table9Plan();
+  const CampaignSummary summary = summarize(plan, canonicalResults(plan, table9Results(plan)));
+  ASSERT_EQ(summary.cells.size(), 1u);
+  const CellSummary& cell = summary.cells[0];
+  EXPECT_EQ(cell.count(Outcome::kSuccess), 16);
+  EXPECT_EQ(cell.wait_ran, 5);
+  ASSERT_TRUE(cell.path_length_ratio);
+  EXPECT_DOUBLE_EQ(cell.path_length_ratio->mean, 1.25);
+  EXPECT_EQ(cell.time_to_goal->n, 16);
+  EXPECT_NE(renderReport(summary, {}).find("1.25 ± 0.00"), std::string::npos);
+}
+
+TEST(Report, ReportsAnIncompleteCampaign) {
+  const CampaignPlan plan = table9Plan();
+  auto results = table9Results(plan);
+  results.resize(20);
+  const std::string report = renderReport(summarize(plan, canonicalResults(plan, results)), {});
+  EXPECT_NE(report.find("20 episodes of 25 planned"), std::string::npos) << report;
+  EXPECT_NE(report.find("| 20 of 25 |"), std::string::npos);
+}
+
+TEST(Report, PlotsRatesAgainstTheVariedValueAsPlainSvg) {
+  const CampaignPlan plan = testing::makePlan("sweep", {{"peds_0.5", "std", 4, "0.5"},
+                                                        {"peds_0.5", "dms", 4, "0.5"},
+                                                        {"peds_1.0", "std", 4, "1.0"},
+                                                        {"peds_1.0", "dms", 4, "1.0"}});
+  std::vector<EpisodeResult> results;
+  for (const EpisodeTask& task : plan.tasks) {
+    results.push_back(episode(task.scenario, task.system, task.seed,
+                              task.run % 2 ? Outcome::kSuccess : Outcome::kCollision));
+  }
+  const CampaignSummary summary = summarize(plan, canonicalResults(plan, results));
+  const std::vector<PlotFile> plots = renderPlots(summary);
+  ASSERT_EQ(plots.size(), 1u);
+  EXPECT_EQ(plots[0].name, "plots/peds_pedestrians_speed.svg");
+  const std::string& svg = plots[0].svg;
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(svg.find("<script"), std::string::npos);
+  EXPECT_EQ(svg.find("href"), std::string::npos);
+  EXPECT_NE(svg.find("success rate"), std::string::npos);
+  EXPECT_NE(svg.find("collision rate"), std::string::npos);
+  EXPECT_NE(svg.find(">dms<"), std::string::npos);
+  // Two points per system and panel, each with an interval bar and its two caps.
+  std::size_t circles = 0;
+  for (std::size_t at = svg.find("<circle"); at != std::string::npos;
+       at = svg.find("<circle", at + 1)) {
+    ++circles;
+  }
+  EXPECT_EQ(circles, 8u);
+  EXPECT_NE(renderReport(summary, plots).find("![peds: success and collision rate"),
+            std::string::npos);
+}
+
+TEST(Report, ListsErrorEpisodesWithTheirSeed) {
+  const CampaignPlan plan = testing::makePlan("e", {{"x", "std", 2}});
+  std::vector<EpisodeResult> results;
+  for (const EpisodeTask& task : plan.tasks) {
+    EpisodeResult result = episode(task.scenario, task.system, task.seed, Outcome::kError);
+    result.error_message = "episode crashed: killed by signal 6 (Aborted)";
+    results.push_back(result);
+  }
+  const CampaignSummary summary = summarize(plan, canonicalResults(plan, results));
+  const std::string report = renderReport(summary, {});
+  EXPECT_NE(report.find("| x | std | " + std::to_string(plan.tasks[0].seed) +
+                        " | episode crashed: killed by signal 6 (Aborted) |"),
+            std::string::npos)
+      << report;
+  EXPECT_EQ(summaryToJson(summary, 0.0)["errors"].size(), 2u);
+}
+
+}  // namespace
+}  // namespace dmsnav::eval
