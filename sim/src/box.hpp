@@ -42,7 +42,7 @@ struct Box {
             std::abs(sin) * half_x + std::abs(cos) * half_y};
   }
   /// Radius of the circumscribed circle.
-  double radius() const { return std::hypot(half_x, half_y); }
+  double radius() const { return std::sqrt(half_x * half_x + half_y * half_y); }
 };
 
 /// Distance from a point to the box, 0 inside.

@@ -17,7 +17,7 @@ msg::Covariance3 diagonal(double sigma) {
 ImuSensor::ImuSensor(SimState& state)
     : state_(state),
       period_(Duration::fromHz(state.config.imu.rate_hz)),
-      rng_(deriveSeed(state.config.seed, kSensorStream, 1)) {
+      noise_(deriveSeed(state.config.seed, kSensorStream, 1), state.normal_table) {
   const ImuConfig& c = state.config.imu;
   imu_.header.frame_id = "imu_link";
   imu_.orientation_covariance = diagonal(c.orientation_sigma);
@@ -29,23 +29,24 @@ void ImuSensor::tick(Time now) {
   if (!state_.drivers[static_cast<std::size_t>(Driver::kImu)].alive) return;
   const ImuConfig& c = state_.config.imu;
   const GroundTruth& truth = state_.truth;
-  const double roll = truth.roll + rng_.normal(0.0, c.orientation_sigma);
-  const double pitch = truth.pitch + rng_.normal(0.0, c.orientation_sigma);
-  const double yaw = truth.pose.theta + rng_.normal(0.0, c.orientation_sigma);
+  const double roll = truth.roll + noise_.gaussian(c.orientation_sigma);
+  const double pitch = truth.pitch + noise_.gaussian(c.orientation_sigma);
+  const double yaw = truth.pose.theta + noise_.gaussian(c.orientation_sigma);
   imu_.header.stamp = now;
   imu_.orientation = quaternionFromRpy(roll, pitch, yaw);
-  imu_.angular_velocity = {state_.roll_rate + rng_.normal(0.0, c.gyro_sigma),
-                           state_.pitch_rate + rng_.normal(0.0, c.gyro_sigma),
-                           truth.angular_speed + rng_.normal(0.0, c.gyro_sigma)};
+  imu_.angular_velocity = {state_.roll_rate + noise_.gaussian(c.gyro_sigma),
+                           state_.pitch_rate + noise_.gaussian(c.gyro_sigma),
+                           truth.angular_speed + noise_.gaussian(c.gyro_sigma)};
   // Specific force in the body frame: the planar acceleration (tangential, centripetal) plus
   // gravity seen through the tilt, R(roll, pitch)^T (0, 0, g).
-  const double sr = std::sin(truth.roll), cr = std::cos(truth.roll);
-  const double sp = std::sin(truth.pitch), cp = std::cos(truth.pitch);
+  const bool level = truth.roll == 0.0 && truth.pitch == 0.0;  // skip the trig when level
+  const double sr = level ? 0.0 : std::sin(truth.roll), cr = level ? 1.0 : std::cos(truth.roll);
+  const double sp = level ? 0.0 : std::sin(truth.pitch), cp = level ? 1.0 : std::cos(truth.pitch);
   imu_.linear_acceleration = {
-      state_.linear_acceleration - kGravity * sp + rng_.normal(0.0, c.accel_sigma),
+      state_.linear_acceleration - kGravity * sp + noise_.gaussian(c.accel_sigma),
       truth.linear_speed * truth.angular_speed + kGravity * sr * cp +
-          rng_.normal(0.0, c.accel_sigma),
-      kGravity * cr * cp + rng_.normal(0.0, c.accel_sigma)};
+          noise_.gaussian(c.accel_sigma),
+      kGravity * cr * cp + noise_.gaussian(c.accel_sigma)};
   state_.bus.publish(kImuTopic, imu_);
 }
 

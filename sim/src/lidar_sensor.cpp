@@ -22,7 +22,7 @@ std::vector<Segment> visibleSegments(const SimState& state) {
 LidarSensor::LidarSensor(SimState& state)
     : state_(state),
       period_(Duration::fromHz(state.config.lidar.rate_hz)),
-      rng_(deriveSeed(state.config.seed, kSensorStream, 0)),
+      noise_(deriveSeed(state.config.seed, kSensorStream, 0), state.normal_table),
       caster_(visibleSegments(state), state.config.lidar.beams) {
   for (const ObjectConfig& o : state.config.objects) {
     if (o.shape == ObjectShape::kDisc && o.height >= state.config.lidar.height) {
@@ -59,7 +59,7 @@ void LidarSensor::tick(Time now) {
       scan_.ranges[i] = kInf;
       continue;
     }
-    const double r = ranges_[i] + rng_.normal(0.0, c.noise_sigma);
+    const double r = ranges_[i] + noise_.gaussian(c.noise_sigma);
     // REP 117: +inf for no return within range, -inf for a return too close to measure.
     scan_.ranges[i] = r > c.range_max ? kInf : (r < c.range_min ? -kInf : static_cast<float>(r));
   }

@@ -7,9 +7,9 @@ namespace dmsnav::sim {
 OdomSensor::OdomSensor(SimState& state)
     : state_(state),
       period_(Duration::fromHz(state.config.odom.rate_hz)),
-      rng_(deriveSeed(state.config.seed, kSensorStream, 2)),
+      noise_(deriveSeed(state.config.seed, kSensorStream, 2), state.normal_table),
       last_truth_(state.truth.pose) {
-  yaw_bias_ = rng_.normal(0.0, state.config.odom.yaw_bias_sigma);
+  yaw_bias_ = noise_.rng().normal(0.0, state.config.odom.yaw_bias_sigma);
   msg_.header.frame_id = "odom";
   msg_.child_frame_id = "base_footprint";
   msg_.pose.covariance[0] = msg_.pose.covariance[7] = 1e-3;
@@ -27,8 +27,8 @@ void OdomSensor::tick(Time now) {
   last_truth_ = state_.truth.pose;
   const double travel = std::hypot(delta.x, delta.y);
   const bool moving = travel > 1e-9 || std::abs(delta.theta) > 1e-9;
-  const double linear_slip = 1.0 + rng_.normal(0.0, c.slip_linear_sigma);
-  const double angular_slip = 1.0 + rng_.normal(0.0, c.slip_angular_sigma);
+  const double linear_slip = 1.0 + noise_.gaussian(c.slip_linear_sigma);
+  const double angular_slip = 1.0 + noise_.gaussian(c.slip_angular_sigma);
   const Pose2D measured{delta.x * linear_slip, delta.y * linear_slip,
                         delta.theta * angular_slip + (moving ? yaw_bias_ * dt : 0.0)};
   odom_ = odom_.compose(measured);

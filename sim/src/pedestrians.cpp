@@ -24,6 +24,7 @@ PolylineWalk::PolylineWalk(const std::vector<Vec2>& waypoints, PedestrianMode mo
   cumulative_.push_back(0.0);
   for (std::size_t i = 1; i < points_.size(); ++i) {
     cumulative_.push_back(cumulative_.back() + distance(points_[i - 1], points_[i]));
+    directions_.push_back((points_[i] - points_[i - 1]).normalized());
   }
   cycle_ = cumulative_.back();
 }
@@ -43,7 +44,7 @@ void PolylineWalk::at(double s, Vec2& position, Vec2& direction) const {
   s = std::clamp(s, 0.0, cycle_);
   const std::size_t k = segmentAt(s);
   const double len = cumulative_[k + 1] - cumulative_[k];
-  direction = (points_[k + 1] - points_[k]).normalized();
+  direction = directions_[k];
   position = len > 0.0 ? points_[k] + (points_[k + 1] - points_[k]) * ((s - cumulative_[k]) / len)
                        : points_[k];
 }

@@ -45,6 +45,7 @@ class PolylineWalk {
  private:
   std::vector<Vec2> points_;  ///< the cycle unrolled (pingpong: there and back)
   std::vector<double> cumulative_;
+  std::vector<Vec2> directions_;  ///< unit direction of each segment
   double cycle_{0.0};
 };
 

@@ -17,14 +17,11 @@ double approach(double value, double target, double max_change) {
   return value + std::clamp(target - value, -max_change, max_change);
 }
 
+// FNV-1a over 64-bit words (one xor-multiply per double rather than per byte).
 uint64_t fnv1a(uint64_t hash, double value) {
-  unsigned char bytes[sizeof(double)];
-  std::memcpy(bytes, &value, sizeof(double));
-  for (unsigned char b : bytes) {
-    hash ^= b;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
+  uint64_t bits = 0;
+  std::memcpy(&bits, &value, sizeof(double));
+  return (hash ^ bits) * 0x100000001b3ULL;
 }
 
 const char* contactName(ContactKind kind) {
@@ -66,7 +63,7 @@ void Physics::tick(Time now) {
   const double t = now.seconds();
   const Pose2D before = state_.truth.pose;
   updateTilt(t, dt);
-  state_.pedestrians.step(t, dt, state_.robotBox(before));
+  state_.pedestrians.step(t, dt, state_.robot_box);
   state_.truth.pedestrians = state_.pedestrians.truth();
   updateVelocity(now, dt);
   const ContactKind blocked_by = move(dt);
@@ -96,16 +93,17 @@ void Physics::updateVelocity(Time now, double dt) {
   state_.linear_acceleration = (state_.truth.linear_speed - v_before) / dt;
 }
 
-bool Physics::blockedAt(const Pose2D& from, const Pose2D& to, ContactKind& kind) const {
-  const Box box = state_.robotBox(to);
-  if (state_.world.staticProximity(box, 1e-9).distance <= 0.0) {
-    kind = state_.world.staticProximity(box, 1e-9).kind;
+bool Physics::blockedAt(const Pose2D& from, const Box& from_box, const Pose2D& to, const Box& box,
+                        ContactKind& kind) const {
+  const Proximity nearest = state_.world.staticProximity(box, 1e-9);
+  if (nearest.distance <= 0.0) {
+    kind = nearest.kind;
     return true;
   }
   for (const PedestrianTruth& p : state_.truth.pedestrians) {
     if (!p.active || pointBoxDistance(p.position, box) > p.radius) continue;
     // A pedestrian that walked into the robot does not pin it: moving away is allowed.
-    const bool was_clear = pointBoxDistance(p.position, state_.robotBox(from)) > p.radius;
+    const bool was_clear = pointBoxDistance(p.position, from_box) > p.radius;
     if (was_clear || distance(p.position, to.position()) < distance(p.position, from.position())) {
       kind = ContactKind::kPedestrian;
       return true;
@@ -120,8 +118,12 @@ ContactKind Physics::move(double dt) {
   const double v = truth.linear_speed, w = truth.angular_speed;
   if (v == 0.0 && w == 0.0) return ContactKind::kNone;
   ContactKind kind = ContactKind::kNone;
-  if (!blockedAt(from, integrateDiffDrive(from, v, w, dt), kind)) {
-    truth.pose = integrateDiffDrive(from, v, w, dt);
+  const Box from_box = state_.robot_box;
+  const Pose2D to = integrateDiffDrive(from, v, w, dt);
+  const Box to_box = state_.robotBox(to);
+  if (!blockedAt(from, from_box, to, to_box, kind)) {
+    truth.pose = to;
+    state_.robot_box = to_box;
     return ContactKind::kNone;
   }
   // Contacts are physical: the robot advances only to the last free fraction of the step and
@@ -130,13 +132,15 @@ ContactKind Physics::move(double dt) {
   for (int i = 0; i < kBisectionSteps; ++i) {
     const double mid = 0.5 * (free + hit);
     ContactKind k = ContactKind::kNone;
-    if (blockedAt(from, integrateDiffDrive(from, v, w, mid * dt), k)) {
+    const Pose2D pose = integrateDiffDrive(from, v, w, mid * dt);
+    if (blockedAt(from, from_box, pose, state_.robotBox(pose), k)) {
       hit = mid;
     } else {
       free = mid;
     }
   }
   truth.pose = integrateDiffDrive(from, v, w, free * dt);
+  state_.robot_box = state_.robotBox(truth.pose);
   truth.linear_speed = 0.0;
   truth.angular_speed = 0.0;
   state_.linear_acceleration = -v / dt;
@@ -145,7 +149,7 @@ ContactKind Physics::move(double dt) {
 
 void Physics::updateContact(ContactKind blocked_by) {
   GroundTruth& truth = state_.truth;
-  const Box box = state_.robotBox(truth.pose);
+  const Box& box = state_.robot_box;
   Proximity nearest = state_.world.staticProximity(box, kContactDistance);
   for (const PedestrianTruth& p : truth.pedestrians) {
     if (!p.active) continue;
@@ -195,8 +199,8 @@ void Physics::updateTilt(double t, double dt) {
 
 void Physics::updateTruth(const Pose2D& before, double dt) {
   GroundTruth& truth = state_.truth;
-  truth.path_length += distance(before.position(), truth.pose.position());
-  const Box box = state_.robotBox(truth.pose);
+  truth.path_length += std::sqrt((truth.pose.position() - before.position()).squaredNorm());
+  const Box& box = state_.robot_box;
   for (const PedestrianTruth& p : truth.pedestrians) {
     if (!p.active) continue;
     const double d = std::max(pointBoxDistance(p.position, box) - p.radius, 0.0);

@@ -23,7 +23,8 @@ class Physics : public Component {
   /// Moves the robot as far along this step's arc as it can go without overlapping a wall,
   /// object or (approaching) pedestrian; returns what stopped it, kNone when nothing did.
   ContactKind move(double dt);
-  bool blockedAt(const Pose2D& from, const Pose2D& to, ContactKind& kind) const;
+  bool blockedAt(const Pose2D& from, const Box& from_box, const Pose2D& to, const Box& to_box,
+                 ContactKind& kind) const;
   void updateContact(ContactKind blocked_by);
   void updateTilt(double t, double dt);
   void updateTruth(const Pose2D& before, double dt);

@@ -98,8 +98,8 @@ void RayCaster::beamRange(double lo, double span, double start_angle, int& first
   if (last - first >= beams()) last = first + beams() - 1;
 }
 
-void RayCaster::castSegment(const Segment& s, Vec2 origin, double start_angle, double max_range,
-                            std::vector<double>& ranges) const {
+void RayCaster::castSegment(const Segment& s, Vec2 origin, double start_angle, double cs, double sn,
+                            double max_range, std::vector<double>& ranges) const {
   const Vec2 w = s.a - origin;
   if (s.normal.x != 0.0 || s.normal.y != 0.0) {
     if (-w.dot(s.normal) <= 0.0) return;  // seen from behind (the solid side)
@@ -115,22 +115,22 @@ void RayCaster::castSegment(const Segment& s, Vec2 origin, double start_angle, d
   }
   int first = 0, last = 0;
   beamRange(lo, span, start_angle, first, last);
-  const double cs = std::cos(start_angle), sn = std::sin(start_angle);
   const int n = beams();
   const double w_cross_e = w.cross(e);
-  for (int k = first; k <= last; ++k) {
-    const int i = ((k % n) + n) % n;
+  int i = ((first % n) + n) % n;
+  for (int k = first; k <= last; ++k, i = (i + 1 == n) ? 0 : i + 1) {
     const Vec2 dir{cs * cos_[i] - sn * sin_[i], sn * cos_[i] + cs * sin_[i]};
     const double denom = dir.cross(e);
     if (denom == 0.0) continue;  // parallel: a grazing beam does not hit
-    const double t = w_cross_e / denom;
-    const double u = w.cross(dir) / denom;
+    const double inverse = 1.0 / denom;
+    const double t = w_cross_e * inverse;
+    const double u = w.cross(dir) * inverse;
     if (t >= 0.0 && u >= 0.0 && u <= 1.0 && t < ranges[i]) ranges[i] = t;
   }
 }
 
-void RayCaster::castDisc(const Disc& d, Vec2 origin, double start_angle, double max_range,
-                         std::vector<double>& ranges) const {
+void RayCaster::castDisc(const Disc& d, Vec2 origin, double start_angle, double cs, double sn,
+                         double max_range, std::vector<double>& ranges) const {
   const Vec2 m = d.center - origin;
   const double dist = m.norm();
   if (dist - d.radius > max_range) return;
@@ -141,11 +141,10 @@ void RayCaster::castDisc(const Disc& d, Vec2 origin, double start_angle, double 
   const double half = std::asin(d.radius / dist);
   int first = 0, last = 0;
   beamRange(m.angle() - half, 2.0 * half, start_angle, first, last);
-  const double cs = std::cos(start_angle), sn = std::sin(start_angle);
   const int n = beams();
   const double c = m.squaredNorm() - d.radius * d.radius;
-  for (int k = first; k <= last; ++k) {
-    const int i = ((k % n) + n) % n;
+  int i = ((first % n) + n) % n;
+  for (int k = first; k <= last; ++k, i = (i + 1 == n) ? 0 : i + 1) {
     const Vec2 dir{cs * cos_[i] - sn * sin_[i], sn * cos_[i] + cs * sin_[i]};
     const double b = m.dot(dir);
     const double disc = b * b - c;
@@ -159,9 +158,12 @@ void RayCaster::cast(Vec2 origin, double start_angle, double max_range,
                      const std::vector<Segment>& dynamic_segments, const std::vector<Disc>& discs,
                      std::vector<double>& ranges) const {
   ranges.assign(cos_.size(), kInf);
-  for (const Segment& s : segments_) castSegment(s, origin, start_angle, max_range, ranges);
-  for (const Segment& s : dynamic_segments) castSegment(s, origin, start_angle, max_range, ranges);
-  for (const Disc& d : discs) castDisc(d, origin, start_angle, max_range, ranges);
+  const double cs = std::cos(start_angle), sn = std::sin(start_angle);
+  for (const Segment& s : segments_) castSegment(s, origin, start_angle, cs, sn, max_range, ranges);
+  for (const Segment& s : dynamic_segments) {
+    castSegment(s, origin, start_angle, cs, sn, max_range, ranges);
+  }
+  for (const Disc& d : discs) castDisc(d, origin, start_angle, cs, sn, max_range, ranges);
   for (double& r : ranges) {
     if (r > max_range) r = kInf;
   }

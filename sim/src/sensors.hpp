@@ -8,6 +8,7 @@
 #include "dmsnav/core/executor.hpp"
 #include "dmsnav/core/random.hpp"
 #include "dmsnav/sim/ray_caster.hpp"
+#include "sensor_noise.hpp"
 #include "sim_state.hpp"
 
 namespace dmsnav::sim {
@@ -25,7 +26,7 @@ class LidarSensor : public Component {
  private:
   SimState& state_;
   Duration period_;
-  Rng rng_;
+  SensorNoise noise_;
   RayCaster caster_;
   std::vector<Disc> static_discs_;  ///< disc objects at least as tall as the beam plane
   std::vector<Disc> discs_;         ///< per scan: static discs + pedestrians
@@ -44,7 +45,7 @@ class ImuSensor : public Component {
  private:
   SimState& state_;
   Duration period_;
-  Rng rng_;
+  SensorNoise noise_;
   msg::Imu imu_;
 };
 
@@ -62,7 +63,7 @@ class OdomSensor : public Component {
  private:
   SimState& state_;
   Duration period_;
-  Rng rng_;
+  SensorNoise noise_;
   double yaw_bias_{0.0};  ///< rad/s
   Pose2D last_truth_{};
   Pose2D odom_{};

@@ -13,6 +13,7 @@
 #include "dmsnav/sim/simulation.hpp"
 #include "dmsnav/sim/world_config.hpp"
 #include "pedestrians.hpp"
+#include "sensor_noise.hpp"
 #include "world.hpp"
 
 namespace dmsnav::sim {
@@ -54,7 +55,9 @@ struct SimState {
   Bus& bus;
   World world;
   Pedestrians pedestrians;
+  NormalTable normal_table{};
   GroundTruth truth{};
+  Box robot_box{};  ///< the footprint at truth.pose, kept in step with it
   /// Polled by the physics (no callback into a destroyed simulator).
   Subscription<msg::Twist> cmd_sub;
   msg::Twist cmd{};

@@ -50,7 +50,8 @@ SimState::SimState(const WorldConfig& world_config, Bus& sim_bus)
   truth.battery_percentage = config.battery.initial;
   truth.pedestrians = pedestrians.truth();
   truth.min_pedestrian_distance = std::numeric_limits<double>::infinity();
-  const Box box = robotBox(truth.pose);
+  robot_box = robotBox(truth.pose);
+  const Box& box = robot_box;
   for (const PedestrianTruth& p : truth.pedestrians) {
     if (!p.active) continue;
     truth.min_pedestrian_distance = std::min(

@@ -74,7 +74,7 @@ TEST(Determinism, OpenLoopTrajectoryHashIsPinned) {
   g.executor.add(drive_g, -200);
   g.run(20.0);
   EXPECT_EQ(h.sim->trajectoryHash(), g.sim->trajectoryHash());
-  EXPECT_EQ(h.sim->trajectoryHash(), 17703653624741308482ULL)
+  EXPECT_EQ(h.sim->trajectoryHash(), 11600270282300989246ULL)
       << "pin: update when the physics changes on purpose";
 }
 

@@ -52,10 +52,11 @@ class RayCaster {
             std::vector<double>& ranges) const;
 
  private:
-  void castSegment(const Segment& s, Vec2 origin, double start_angle, double max_range,
-                   std::vector<double>& ranges) const;
-  void castDisc(const Disc& d, Vec2 origin, double start_angle, double max_range,
-                std::vector<double>& ranges) const;
+  // cs, sn: cos and sin of start_angle.
+  void castSegment(const Segment& s, Vec2 origin, double start_angle, double cs, double sn,
+                   double max_range, std::vector<double>& ranges) const;
+  void castDisc(const Disc& d, Vec2 origin, double start_angle, double cs, double sn,
+                double max_range, std::vector<double>& ranges) const;
   /// Beam indices [first, last] (last may exceed beams(): wrap) covering angles [lo, lo + span].
   void beamRange(double lo, double span, double start_angle, int& first, int& last) const;
 
