@@ -97,7 +97,10 @@ Simulation::Simulation(const WorldConfig& config, Bus& bus, Executor& executor) 
   executor.add(impl_->battery);
 }
 
-Simulation::~Simulation() = default;
+Simulation::~Simulation() {
+  // The restart service calls into this simulator; a bus that outlives it must not keep it.
+  if (impl_) impl_->state.bus.removeService(kRestartSensorService);
+}
 
 const GroundTruth& Simulation::truth() const { return impl_->state.truth; }
 
