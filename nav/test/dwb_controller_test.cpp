@@ -1,0 +1,195 @@
+#include "dmsnav/nav/dwb_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dmsnav/nav/critics/base_obstacle_critic.hpp"
+#include "dmsnav/nav/critics/map_grid_critic.hpp"
+#include "dmsnav/nav/critics/oscillation_critic.hpp"
+#include "dmsnav/nav/critics/rotate_to_goal_critic.hpp"
+#include "dmsnav/nav/nav_params.hpp"
+
+namespace dmsnav::nav {
+namespace {
+
+DwbParams defaultDwb() { return loadNavParams({}).controller.controllers.at("FollowPath"); }
+
+Costmap2D freeCostmap() { return Costmap2D(60, 60, 0.05, {-1.5, -1.5}, msg::kFreeSpace); }
+
+std::vector<Pose2D> straightPlan(double length, double y = 0.0) {
+  std::vector<Pose2D> plan;
+  for (double x = 0.0; x <= length + 1e-9; x += 0.025) plan.push_back({x, y, 0.0});
+  return plan;
+}
+
+TEST(DwbController, SamplesTheDynamicWindowReachableInOnePeriod) {
+  DwbController dwb(defaultDwb(), 0.05);
+  const auto samples = dwb.velocitySamples({0.0, 0.0, 0.0});
+  // vx in [0, 0.125] (2.5 m/s^2 * 0.05 s), vtheta in [-0.16, 0.16], 20 x 20 plus the
+  // iterator's exact zero in theta, minus the (0, 0) sample that isValidSpeed rejects.
+  EXPECT_EQ(samples.size(), 20u * 21u - 1u);
+  for (const auto& s : samples) {
+    EXPECT_GE(s.x, 0.0);
+    EXPECT_LE(s.x, 0.125 + 1e-9);
+    EXPECT_LE(std::fabs(s.theta), 0.16 + 1e-9);
+    EXPECT_DOUBLE_EQ(s.y, 0.0);
+  }
+}
+
+TEST(DwbController, WindowIsClampedToTheVelocityLimits) {
+  DwbController dwb(defaultDwb(), 0.05);
+  for (const auto& s : dwb.velocitySamples({0.26, 0.0, 1.0})) {
+    EXPECT_LE(s.x, 0.26 + 1e-9);
+    EXPECT_LE(s.theta, 1.0 + 1e-9);
+    EXPECT_GE(s.theta, 1.0 - 0.16 - 1e-9);
+  }
+}
+
+TEST(DwbController, TrajectoryIntegratesTheCommandOverSimTime) {
+  DwbController dwb(defaultDwb(), 0.05);
+  const Trajectory2D t = dwb.generateTrajectory({0, 0, 0}, {0.2, 0, 0}, {0.2, 0, 0});
+  EXPECT_NEAR(t.poses.back().x, 0.2 * 1.7, 1e-9);
+  EXPECT_EQ(t.poses.size(), 1u + 7u);  // ceil(0.34 / 0.05) steps plus the start
+  const Trajectory2D turn = dwb.generateTrajectory({0, 0, 0}, {0, 0, 0.5}, {0, 0, 0.5});
+  EXPECT_NEAR(turn.poses.back().theta, 0.85, 1e-9);
+  EXPECT_EQ(turn.poses.size(), 1u + 34u);  // ceil(0.85 / 0.025)
+}
+
+TEST(DwbController, DrivesForwardAlongAStraightPlan) {
+  DwbController dwb(defaultDwb(), 0.05);
+  dwb.setPlan(straightPlan(3.0));
+  const Costmap2D m = freeCostmap();
+  const ControlResult r = dwb.computeVelocityCommands(m, {0, 0, 0}, {0.2, 0, 0}, {}, {});
+  ASSERT_TRUE(r.cmd_vel);
+  EXPECT_GT(r.cmd_vel->x, 0.15);
+  EXPECT_LT(std::fabs(r.cmd_vel->theta), 0.05);
+}
+
+TEST(DwbController, TurnsTowardsAPlanOnItsLeft) {
+  DwbController dwb(defaultDwb(), 0.05);
+  std::vector<Pose2D> plan;
+  for (double y = 0.0; y <= 2.0; y += 0.025) plan.push_back({0.0, y, 0.0});
+  dwb.setPlan(plan);
+  const ControlResult r = dwb.computeVelocityCommands(freeCostmap(), {0, 0, 0}, {0, 0, 0}, {}, {});
+  ASSERT_TRUE(r.cmd_vel);
+  EXPECT_GT(r.cmd_vel->theta, 0.0);
+}
+
+TEST(DwbController, NoLegalTrajectoryWhenBoxedIn) {
+  DwbController dwb(defaultDwb(), 0.05);
+  dwb.setPlan(straightPlan(3.0));
+  Costmap2D m = freeCostmap();
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 60; ++x) {
+      if (std::abs(x - 30) > 1 || std::abs(y - 30) > 1) m.setCost(x, y, msg::kLethalObstacle);
+    }
+  }
+  const ControlResult r = dwb.computeVelocityCommands(m, {0, 0, 0}, {0.2, 0, 0}, {}, {});
+  EXPECT_FALSE(r.cmd_vel);
+  EXPECT_EQ(r.error, ControlError::kNoLegalTrajectory);
+  EXPECT_EQ(r.legal, 0);
+}
+
+TEST(DwbController, EmptyTransformedPlanIsAnError) {
+  DwbController dwb(defaultDwb(), 0.05);
+  dwb.setPlan(straightPlan(1.0, 10.0));  // far outside the local costmap
+  const ControlResult r = dwb.computeVelocityCommands(freeCostmap(), {0, 0, 0}, {0, 0, 0}, {}, {});
+  EXPECT_EQ(r.error, ControlError::kEmptyPlan);
+}
+
+TEST(DwbController, PlanIsPrunedBehindTheRobot) {
+  DwbController dwb(defaultDwb(), 0.05);
+  std::vector<Pose2D> plan;
+  for (double x = -3.0; x <= 3.0; x += 0.025) plan.push_back({x, 0.0, 0.0});
+  dwb.setPlan(plan);
+  dwb.computeVelocityCommands(freeCostmap(), {0, 0, 0}, {0, 0, 0}, {}, {});
+  EXPECT_GT(dwb.plan().front().x, -1.5 - 1e-6);
+  for (const auto& p : dwb.transformedPlan()) EXPECT_LE(std::fabs(p.x), 1.5 + 1e-6);
+}
+
+CriticParams critic(const std::string& name, double scale = 1.0) {
+  CriticParams c;
+  c.name = name;
+  c.scale = scale;
+  return c;
+}
+
+TEST(BaseObstacleCritic, LethalOrInscribedCellsAreIllegal) {
+  Costmap2D m = freeCostmap();
+  m.setCost(40, 30, msg::kInscribedInflatedObstacle);
+  m.setCost(35, 30, 100);
+  BaseObstacleCritic c(critic("BaseObstacle"));
+  c.prepare({&m});
+  Trajectory2D through{{}, {{0.0, 0.0, 0}, {0.52, 0.02, 0}}};
+  EXPECT_FALSE(c.score(through));
+  Trajectory2D near{{}, {{0.0, 0.0, 0}, {0.27, 0.02, 0}}};
+  EXPECT_EQ(c.score(near).value(), 100.0);  // the last pose's cost
+  Trajectory2D off{{}, {{0.0, 0.0, 0}, {5.0, 0.0, 0}}};
+  EXPECT_FALSE(c.score(off));
+}
+
+TEST(MapGridCritic, PathDistIsManhattanCellsToThePath) {
+  const Costmap2D m = freeCostmap();
+  const auto plan = straightPlan(1.4);
+  MapGridCritic c(critic("PathDist"), MapGridCritic::Kind::kPathDist);
+  ASSERT_TRUE(c.prepare({&m, {}, {}, {1.4, 0, 0}, &plan}));
+  EXPECT_EQ(c.valueAt(*m.worldToMap({0.5, 0.0})), 0.0);
+  EXPECT_EQ(c.valueAt(*m.worldToMap({0.5, 0.26})), 5.0);
+  Trajectory2D t{{}, {{0, 0, 0}, {0.5, 0.26, 0}}};
+  EXPECT_EQ(c.score(t).value(), 5.0);
+}
+
+TEST(MapGridCritic, GoalDistSeedsTheLastPlanPoseOnTheCostmap) {
+  const Costmap2D m = freeCostmap();
+  const auto plan = straightPlan(3.0);  // leaves the 3 m window at x = 1.5
+  MapGridCritic c(critic("GoalDist"), MapGridCritic::Kind::kGoalDist);
+  ASSERT_TRUE(c.prepare({&m, {}, {}, {3.0, 0, 0}, &plan}));
+  const Cell edge = *m.worldToMap({1.49, 0.0});
+  EXPECT_EQ(c.valueAt(edge), 0.0);
+  EXPECT_EQ(c.valueAt(*m.worldToMap({0.0, 0.0})), 29.0);
+}
+
+TEST(MapGridCritic, AlignCriticsSwitchOffNearTheGoal) {
+  const Costmap2D m = freeCostmap();
+  const auto plan = straightPlan(1.0);
+  CriticParams p = critic("PathAlign", 32.0);
+  p.values["forward_point_distance"] = 0.1;
+  MapGridCritic c(p, MapGridCritic::Kind::kPathAlign);
+  c.prepare({&m, {0.95, 0, 0}, {}, {1.0, 0, 0}, &plan});
+  EXPECT_EQ(c.scale(), 0.0);
+  c.prepare({&m, {0.0, 0, 0}, {}, {1.0, 0, 0}, &plan});
+  EXPECT_EQ(c.scale(), 32.0);
+}
+
+TEST(RotateToGoalCritic, OnlyRotationsOnceStoppedInTheGoalWindow) {
+  CriticParams p = critic("RotateToGoal", 32.0);
+  RotateToGoalCritic c(p, 0.25, 0.25);
+  const Costmap2D m = freeCostmap();
+  const std::vector<Pose2D> plan{{0.1, 0, 1.0}};
+  c.prepare({&m, {0, 0, 0}, {0.1, 0, 0}, {0.1, 0, 1.0}, &plan});
+  EXPECT_TRUE(c.rotating());
+  Trajectory2D forward{{0.1, 0, 0}, {{0, 0, 0}, {0.1, 0, 0}}};
+  EXPECT_FALSE(c.score(forward));
+  Trajectory2D turn{{0, 0, 0.5}, {{0, 0, 0}, {0, 0, 0.8}}};
+  EXPECT_NEAR(c.score(turn).value(), 0.2, 1e-9);
+  c.reset();
+  c.prepare({&m, {2, 0, 0}, {0.2, 0, 0}, {0.1, 0, 1.0}, &plan});
+  EXPECT_EQ(c.score(forward).value(), 0.0);
+}
+
+TEST(OscillationCritic, ForbidsReversingUntilTheRobotMoved) {
+  OscillationCritic c(critic("Oscillation"));
+  const Costmap2D m = freeCostmap();
+  c.prepare({&m, {0, 0, 0}});
+  c.debrief({0.1, 0, 0}, {});
+  c.debrief({-0.1, 0, 0}, {});  // a flip: forward is now forbidden
+  Trajectory2D forward{{0.1, 0, 0}, {{0, 0, 0}}};
+  EXPECT_FALSE(c.score(forward));
+  c.prepare({&m, {0.2, 0, 0}});  // moved more than oscillation_reset_dist
+  c.debrief({-0.1, 0, 0}, {});
+  EXPECT_TRUE(c.score(forward));
+}
+
+}  // namespace
+}  // namespace dmsnav::nav
