@@ -209,6 +209,78 @@ TEST(MapIo, AlphaIsAveragedInTrinaryAndUnknownInScale) {
   EXPECT_EQ(occupancyFromImage(image, d).data, (std::vector<int8_t>{100, -1}));
 }
 
+// --- A minimal PNG writer (stored deflate blocks), so the PNG path is tested without tools.
+uint32_t crc32(const std::string& bytes) {
+  uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian32(uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian32(static_cast<uint32_t>(data.size())) + type + data +
+         bigEndian32(crc32(type + data));
+}
+
+/// `rows` are raw scanlines (without the filter byte); colour_type 0 grey, 2 RGB, 6 RGBA.
+std::string makePng(uint32_t width, const std::vector<std::string>& rows, int colour_type) {
+  std::string raw;
+  for (const std::string& row : rows) raw += '\0' + row;  // filter type 0 per row
+  uint32_t a = 1, b = 0;
+  for (unsigned char c : raw) {
+    a = (a + c) % 65521;
+    b = (b + a) % 65521;
+  }
+  const auto len = static_cast<uint16_t>(raw.size());
+  std::string zlib = "\x78\x01";
+  zlib += '\x01';  // final stored block
+  zlib += {static_cast<char>(len & 0xFF), static_cast<char>(len >> 8),
+           static_cast<char>(~len & 0xFF), static_cast<char>((~len >> 8) & 0xFF)};
+  zlib += raw + bigEndian32((b << 16) | a);
+  std::string ihdr = bigEndian32(width) + bigEndian32(static_cast<uint32_t>(rows.size()));
+  ihdr += {8, static_cast<char>(colour_type), 0, 0, 0};
+  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) + pngChunk("IDAT", zlib) +
+         pngChunk("IEND", "");
+}
+
+TEST(MapIo, PngColourAndAlphaFollowMapServer) {
+  TempDir tmp("png");
+  // Row 0 (top): opaque black, transparent white; row 1: opaque red, opaque white.
+  const std::string top = std::string("\0\0\0\xff", 4) + std::string("\xff\xff\xff\0", 4);
+  const std::string bottom = std::string("\xff\0\0\xff", 4) + "\xff\xff\xff\xff";
+  tmp.write("m.png", makePng(2, {top, bottom}, 6));
+  GrayImage image;
+  try {
+    image = loadGrayImage(tmp.path() / "m.png");
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("no PNG support") != std::string::npos) {
+      GTEST_SKIP() << "built without libpng";
+    }
+    throw;
+  }
+  ASSERT_EQ(image.width, 2u);
+  ASSERT_EQ(image.height, 2u);
+  EXPECT_EQ(image.alpha, (std::vector<uint16_t>{255, 0, 255, 255}));
+  EXPECT_EQ(image.rgb.size(), 12u);
+  const auto grid = loadMap(tmp.write("m.yaml", yamlFor("m.png")));
+  // Trinary averages alpha in. Bottom row first: opaque red (255, 0, 0, 255) mean 127.5 -> occ
+  // 0.5 unknown; opaque white free. Top: opaque black (mean 63.75, occ 0.75) occupied;
+  // transparent white (mean 191.25, occ 0.25) unknown.
+  EXPECT_EQ(grid.data, (std::vector<int8_t>{-1, 0, 100, -1}));
+  // Scale ignores alpha in the shade: red is occ 0.667 -> occupied; transparent is unknown.
+  EXPECT_EQ(loadMap(tmp.write("s.yaml", yamlFor("m.png", "mode: scale\n"))).data,
+            (std::vector<int8_t>{100, 0, 100, -1}));
+  tmp.write("g.png", makePng(3, {std::string("\0\x80\xff", 3)}, 0));
+  EXPECT_EQ(loadMap(tmp.write("g.yaml", yamlFor("g.png"))).data, (std::vector<int8_t>{100, -1, 0}));
+}
+
 void expectInputError(const fs::path& yaml, const std::string& needle) {
   try {
     loadMap(yaml);
