@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/eval/eval_command.hpp"
 #include "dmsnav/eval/result_json.hpp"
 #include "dmsnav/eval/results_file.hpp"
 #include "support/fake_campaign.hpp"
@@ -234,6 +235,118 @@ TEST(Campaign, ProgressRedrawsOneLineOnATerminal) {
   runCampaign(smallPlan(), fakeEpisode(), options);
   EXPECT_EQ(progress.str().front(), '\r');
   EXPECT_NE(progress.str().find("ep/s"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dmsnav::eval
+
+namespace dmsnav::eval {
+namespace {
+
+const std::filesystem::path kSuiteData = std::filesystem::path(DMSNAV_TEST_DATA_DIR) / "suite";
+
+CommandEnvironment testEnvironment() {
+  CommandEnvironment environment;
+  environment.env = [](const std::string&) { return std::optional<std::string>(); };
+  environment.suites_dir = std::filesystem::path(DMSNAV_SOURCE_DIR) / "suites";
+  return environment;
+}
+
+int evalCommand(std::vector<std::string> args, const CommandEnvironment& environment,
+                std::string* err_text = nullptr) {
+  std::ostringstream out, err;
+  const int code = runEvalCommand(args, out, err, environment);
+  if (err_text) *err_text = err.str();
+  return code;
+}
+
+void requireWorld() {
+  if (!std::filesystem::exists(std::filesystem::path(DMSNAV_SOURCE_DIR) / "worlds" /
+                               "dynamic_world.yaml")) {
+    GTEST_SKIP() << "worlds/dynamic_world.yaml is not in this tree yet";
+  }
+}
+
+TEST(EvalCommand, RealEpisodesAreIdenticalWithOneAndTwoJobsAndACrashIsAnError) {
+  requireWorld();
+  const auto one = testing::freshDir("real1");
+  const auto two = testing::freshDir("real2");
+  const std::string suite = (kSuiteData / "real.yaml").string();
+  std::string err;
+  ASSERT_EQ(evalCommand({suite, "--jobs", "1", "--out", one.string()}, testEnvironment(), &err), 0)
+      << err;
+  ASSERT_EQ(evalCommand({suite, "--jobs", "2", "--out", two.string()}, testEnvironment(), &err), 0)
+      << err;
+  const auto lines = testing::normalisedResults(one / "results.jsonl");
+  ASSERT_EQ(lines.size(), 2u * (2u * 2u + 1u));
+  EXPECT_EQ(lines, testing::normalisedResults(two / "results.jsonl"));
+  EXPECT_EQ(testing::summaryWithoutWallTime(one), testing::summaryWithoutWallTime(two));
+  EXPECT_EQ(testing::readText(one / "report.md"), testing::readText(two / "report.md"));
+  const ResultsFileContents results = readResultsFile(one / "results.jsonl");
+  int crashed = 0;
+  for (const EpisodeResult& result : results.results) {
+    if (result.scenario != "crash_test") {
+      EXPECT_NE(result.outcome, Outcome::kError) << result.error_message;
+      continue;
+    }
+    ++crashed;
+    EXPECT_EQ(result.outcome, Outcome::kError);
+    EXPECT_NE(result.error_message.find("signal 6"), std::string::npos) << result.error_message;
+  }
+  EXPECT_EQ(crashed, 2);
+}
+
+TEST(EvalCommand, RunsAFileSuiteWithAFakeEpisodeAndSaysWhereTheReportIs) {
+  requireWorld();
+  CommandEnvironment environment = testEnvironment();
+  environment.episode = testing::fakeEpisode();
+  environment.known_systems = {"std", "dms"};
+  const auto dir = testing::freshDir("command");
+  std::ostringstream out, err;
+  ASSERT_EQ(runEvalCommand({(kSuiteData / "sweep.yaml").string(), "--runs", "2", "--out",
+                            dir.string(), "--replay", "1"},
+                           out, err, environment),
+            0)
+      << err.str();
+  EXPECT_NE(out.str().find((dir / "report.md").string()), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("replays: 1"), std::string::npos) << out.str();
+  EXPECT_EQ(testing::normalisedResults(dir / "results.jsonl").size(), 2u * 4u * 2u);
+}
+
+TEST(EvalCommand, BadInputExitsWithTwo) {
+  requireWorld();
+  CommandEnvironment environment = testEnvironment();
+  environment.episode = testing::fakeEpisode();
+  environment.known_systems = {"none", "std"};
+  const std::string suite = (kSuiteData / "sweep.yaml").string();
+  const std::string out = testing::freshDir("bad").string();
+  std::string err;
+  EXPECT_EQ(evalCommand({suite, "--systems", "dms", "--out", out}, environment, &err), 2);
+  EXPECT_NE(err.find("--systems"), std::string::npos) << err;
+  EXPECT_EQ(evalCommand({suite, "--jobs", "two"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--runs", "0"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--shard", "2/2"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--shard", "auto"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--replay", "some"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--frobnicate"}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, suite}, environment), 2);
+  EXPECT_EQ(evalCommand({suite, "--out"}, environment), 2);
+  EXPECT_EQ(evalCommand({"no_such_suite.yaml"}, environment, &err), 2);
+  EXPECT_NE(err.find("no_such_suite.yaml"), std::string::npos) << err;
+}
+
+TEST(EvalCommand, FindsTheShippedSuitesFromABuildTreeOrTheDataDir) {
+  const std::filesystem::path source(DMSNAV_SOURCE_DIR);
+  const auto none = [](const std::string&) { return std::optional<std::string>(); };
+  EXPECT_EQ(findSuitesDir(source / "build" / "release" / "apps" / "dmsnav", none),
+            source / "suites");
+  const auto data = [&](const std::string& name) {
+    return name == "DMSNAV_DATA_DIR" ? std::optional<std::string>(source.string())
+                                     : std::optional<std::string>();
+  };
+  EXPECT_EQ(findSuitesDir("/nonexistent/bin/dmsnav", data), source / "suites");
+  EXPECT_TRUE(isBuiltinSuite("thesis"));
+  EXPECT_FALSE(isBuiltinSuite("thesis.yaml"));
 }
 
 }  // namespace
