@@ -48,6 +48,7 @@ ordered_json metricsJson(const EpisodeMetrics& m) {
   out["wall_time"] = rounded(m.wall_time);
   out["supervisor_events"] = m.supervisor_events;
   out["shortest_path_length"] = optionalNumber(m.shortest_path_length);
+  out["final_goal_distance"] = optionalNumber(m.final_goal_distance);
   return out;
 }
 
@@ -137,6 +138,7 @@ EpisodeMetrics metricsFromJson(const json& m) {
   out.wall_time = numberAt(m, "wall_time", p);
   if (m.contains("supervisor_events")) out.supervisor_events = intAt(m, "supervisor_events", p);
   out.shortest_path_length = optionalAt(m, "shortest_path_length", p);
+  out.final_goal_distance = optionalAt(m, "final_goal_distance", p);
   return out;
 }
 

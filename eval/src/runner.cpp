@@ -112,6 +112,7 @@ EpisodeMetrics metricsOf(const Scenario& scenario, const sim::Simulation& sim,
   m.battery_end = truth.battery_percentage;
   m.sim_time = progress.end.seconds();
   if (poses.goal) {
+    m.final_goal_distance = distance(truth.pose.position(), poses.goal->position());
     std::vector<Polygon> objects;
     for (const auto& o : scenario.world.objects) objects.push_back(objectPolygon(o));
     m.shortest_path_length =

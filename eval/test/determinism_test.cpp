@@ -35,6 +35,10 @@ TEST(Determinism, NoneWithFaultsAndRandomPosesIsByteIdentical) {
   expectReproducible("scenarios/house/goals_template.yaml", "none", 5);
 }
 
+TEST(Determinism, StdIsByteIdenticalForASeed) {
+  expectReproducible("eval/test/data/room_nav.yaml", "std", 7);
+}
+
 TEST(Determinism, TheSeedChangesThePedestrians) {
   const Scenario s = loadScenarioFile(kSource / "scenarios/dynamic_world/peds_1.0.yaml");
   const EpisodeResult a = runEpisode(s, "none", 7).result;

@@ -159,6 +159,29 @@ TEST(Runner, DebugAbortKillsTheProcess) {
   EXPECT_DEATH(runEpisode(s, "none", 1), "");
 }
 
+TEST(Runner, StdNavigatesToTheGoalAndReportsItsRecoveries) {
+  const Scenario s = loadScenarioFile(kData / "room_nav.yaml");
+  RunOptions options;
+  options.record_replay = true;
+  const EpisodeRun run = runEpisode(s, "std", 3, options);
+  const EpisodeResult& r = run.result;
+  EXPECT_EQ(r.outcome, Outcome::kSuccess) << outcomeName(r.outcome);
+  ASSERT_TRUE(r.metrics.time_to_goal.has_value());
+  EXPECT_DOUBLE_EQ(*r.metrics.time_to_goal, r.metrics.sim_time);
+  ASSERT_TRUE(r.metrics.final_goal_distance.has_value());
+  EXPECT_LE(*r.metrics.final_goal_distance, 0.5);
+  for (const char* key : {"spin", "backup", "wait", "clear_costmap"}) {
+    EXPECT_EQ(r.metrics.recoveries.count(key), 1U) << key;
+  }
+  ASSERT_TRUE(r.metrics.min_pedestrian_distance.has_value());
+  EXPECT_GT(*r.metrics.min_pedestrian_distance, 0.0);
+  ASSERT_TRUE(run.replay.has_value());
+  bool saw_plan = false;
+  for (const ReplayFrame& f : run.replay->frames) saw_plan = saw_plan || !f.global_plan.empty();
+  EXPECT_TRUE(saw_plan) << "the navigator's /plan is recorded";
+  EXPECT_FALSE(run.replay->costmaps.empty()) << "costmap snapshots are recorded";
+}
+
 TEST(Runner, ReplayRecordsFramesWithScanPointsInTheMapFrame) {
   const Scenario s = room("time_limit: 30\ndrive: [{until: 2.0, v: 0.2}]\n");
   RunOptions options;

@@ -35,6 +35,8 @@ struct EpisodeMetrics {
   double wall_time{0.0};      ///< s (the only field that differs between identical runs)
   /// The shortest collision-free path length from start to goal on the map (for path ratios).
   std::optional<double> shortest_path_length{};
+  /// m; the true distance from the robot to the goal when the episode ended (null: no goal).
+  std::optional<double> final_goal_distance{};
 };
 
 struct EpisodeResult {
