@@ -1,0 +1,99 @@
+// Opens a dmsnav replay file in headless Chromium (Debian's /usr/bin/chromium driven by
+// playwright-core, which downloads no browser) and checks that it plays:
+//   - no console errors, no uncaught exceptions, no request leaving file:/data:;
+//   - the canvas is not blank;
+//   - scrubbing the slider changes the frame and the picture; Play advances it; a layer toggles.
+// Usage: node replay_test.mjs REPLAY.html   (CHROMIUM=/path overrides the browser;
+// SCREENSHOT=file.png saves the page after scrubbing)
+import { chromium } from "playwright-core";
+import fs from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import { pathToFileURL } from "node:url";
+
+const file = process.argv[2];
+if (!file || !fs.existsSync(file)) {
+  console.error("usage: node replay_test.mjs REPLAY.html (file not found: " + file + ")");
+  process.exit(2);
+}
+const failures = [];
+const check = (ok, what) => {
+  console.log((ok ? "ok   " : "FAIL ") + what);
+  if (!ok) failures.push(what);
+};
+
+const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), "dmsnav-chromium-"));
+const context = await chromium.launchPersistentContext(userDataDir, {
+  executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
+  headless: true,
+  args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+         "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+  viewport: { width: 1400, height: 1000 },
+});
+try {
+  const page = context.pages()[0] || (await context.newPage());
+  const errors = [];
+  const requests = [];
+  page.on("console", msg => { if (msg.type() === "error") errors.push("console: " + msg.text()); });
+  page.on("pageerror", err => errors.push("exception: " + err.message));
+  page.on("request", req => {
+    const url = req.url();
+    if (!url.startsWith("file:") && !url.startsWith("data:")) requests.push(url);
+  });
+
+  await page.goto(pathToFileURL(path.resolve(file)).href, { waitUntil: "load" });
+  await page.waitForFunction(() => window.dmsnavReplay !== undefined, null, { timeout: 15000 });
+  const count = await page.evaluate(() => window.dmsnavReplay.count);
+  check(count > 1, `the replay has frames (${count})`);
+
+  const picture = () => page.evaluate(() => document.getElementById("view").toDataURL());
+  const inked = await page.evaluate(() => {
+    const canvas = document.getElementById("view");
+    const data = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+    let dark = 0;
+    const colours = new Set();
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] + data[i + 1] + data[i + 2] < 600) dark++;
+      if (i % 64 === 0) colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+    }
+    return { dark, colours: colours.size, pixels: data.length / 4 };
+  });
+  check(inked.dark > 100 && inked.colours > 3,
+        `the canvas is not blank (${inked.dark} of ${inked.pixels} pixels drawn, ${inked.colours} colours)`);
+
+  // Scrub with the mouse: click the slider near its right end.
+  const before = await picture();
+  const frameBefore = await page.evaluate(() => window.dmsnavReplay.frame());
+  const slider = await page.locator("#scrub").boundingBox();
+  await page.mouse.click(slider.x + slider.width * 0.8, slider.y + slider.height / 2);
+  const frameAfter = await page.evaluate(() => window.dmsnavReplay.frame());
+  const after = await picture();
+  check(frameAfter > frameBefore, `scrubbing moves the frame (${frameBefore} -> ${frameAfter})`);
+  check(after !== before, "scrubbing changes the picture");
+
+  if (process.env.SCREENSHOT) await page.screenshot({ path: process.env.SCREENSHOT, fullPage: true });
+
+  // Play from the start for a moment.
+  await page.evaluate(() => window.dmsnavReplay.seek(0));
+  await page.click("#play");
+  await page.waitForTimeout(700);
+  await page.click("#play");
+  const played = await page.evaluate(() => window.dmsnavReplay.frame());
+  check(played > 0, `Play advances the frame (to ${played})`);
+
+  // A layer checkbox redraws without it.
+  const withScan = await picture();
+  await page.click('input[data-layer="footprint"]');
+  check((await picture()) !== withScan, "toggling a layer changes the picture");
+
+  check(errors.length === 0, "no console errors" + (errors.length ? ": " + errors.join("; ") : ""));
+  check(requests.length === 0, "no network requests" + (requests.length ? ": " + requests.join(", ") : ""));
+} finally {
+  await context.close();
+  fs.rmSync(userDataDir, { recursive: true, force: true });
+}
+if (failures.length) {
+  console.log(`browser test: ${failures.length} failed`);
+  process.exit(1);
+}
+console.log("browser test: all checks passed");

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Browser test of the replay viewer: writes a replay with the built dmsnav and opens it in headless
+# Chromium (Debian's /usr/bin/chromium, driven by playwright-core from npm; no browser download),
+# checking for console errors, a non-blank canvas, and that scrubbing changes the frame.
+# Usage: tools/browser_test.sh BUILD_DIR   (e.g. build/release; CHROMIUM=/path overrides)
+# Needs: scripts/install-deps.sh --browser (chromium, nodejs, npm).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="$(cd "${1:-build/release}" && pwd)"
+dmsnav="$build/apps/dmsnav"
+[[ -x "$dmsnav" ]] || { echo "browser_test: no $dmsnav (build first)" >&2; exit 1; }
+chromium="${CHROMIUM:-/usr/bin/chromium}"
+[[ -x "$chromium" ]] || { echo "browser_test: no $chromium (scripts/install-deps.sh --browser)" >&2; exit 1; }
+command -v node >/dev/null || { echo "browser_test: no node (scripts/install-deps.sh --browser)" >&2; exit 1; }
+
+cd "$root/tools/browser"
+if [[ -f package-lock.json ]]; then
+  npm ci --no-audit --no-fund --loglevel=error
+else
+  npm install --no-audit --no-fund --loglevel=error
+fi
+
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cd "$root"
+"$dmsnav" run scenarios/dynamic_world/peds_1.0.yaml --system std --seed 7 --replay "$work/replay.html"
+CHROMIUM="$chromium" node "$root/tools/browser/replay_test.mjs" "$work/replay.html"
