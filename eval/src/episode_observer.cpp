@@ -43,16 +43,22 @@ void EpisodeObserver::pollPlanner(Time now) {
 
 void EpisodeObserver::step(Time now, bool navigator_cancelled) {
   const sim::GroundTruth& truth = sim_.truth();
+  const std::optional<double> to_goal =
+      goal_ ? std::optional<double>(distance(truth.pose.position(), goal_->position()))
+            : std::nullopt;
   if (truth.collisions > 0 && !facts_.path_length_at_first_collision) {
     facts_.path_length_at_first_collision = truth.path_length;
+    facts_.goal_distance_at_first_collision = to_goal;
+    facts_.min_goal_distance_after_collision = to_goal;
+  }
+  if (to_goal && facts_.min_goal_distance_after_collision) {
+    facts_.min_goal_distance_after_collision =
+        std::min(*facts_.min_goal_distance_after_collision, *to_goal);
   }
   facts_.collisions = truth.collisions;
   facts_.path_length = truth.path_length;
   facts_.min_battery = std::min(facts_.min_battery, truth.battery_percentage);
-  if (goal_) {
-    facts_.min_goal_distance =
-        std::min(facts_.min_goal_distance, distance(truth.pose.position(), goal_->position()));
-  }
+  if (to_goal) facts_.min_goal_distance = std::min(facts_.min_goal_distance, *to_goal);
   facts_.navigator_cancelled = facts_.navigator_cancelled || navigator_cancelled;
   pollPlanner(now);
 }

@@ -42,9 +42,15 @@ bool sensorRestarted(const std::string& sensor, const EpisodeFacts& facts) {
   return it != facts.last_sensor_message.end() && it->second > *fault;
 }
 
+// With a goal, resuming means making progress toward it (a backup-and-retry that ends where it
+// started does not count); without one, travelling on.
 bool resumedAfterCollision(const EpisodeFacts& facts) {
-  return facts.path_length_at_first_collision &&
-         facts.path_length - *facts.path_length_at_first_collision >= kResumeDistance;
+  if (!facts.path_length_at_first_collision) return false;
+  if (facts.goal_distance_at_first_collision && facts.min_goal_distance_after_collision) {
+    return *facts.goal_distance_at_first_collision - *facts.min_goal_distance_after_collision >=
+           kResumeDistance;
+  }
+  return facts.path_length - *facts.path_length_at_first_collision >= kResumeDistance;
 }
 
 // The robot got no closer than kSetOffDistance to the goal, and something decided so (a

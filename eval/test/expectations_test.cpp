@@ -66,6 +66,12 @@ TEST(Expectations, ResumedAfterCollisionNeedsTravelAfterTheContact) {
   EXPECT_FALSE(holds("resumed_after_collision", f));
   f.path_length_at_first_collision = 4.0;
   EXPECT_TRUE(holds("resumed_after_collision", f));
+  // With a goal, only progress toward it counts: backing up and bumping again does not.
+  f.goal_distance_at_first_collision = 7.0;
+  f.min_goal_distance_after_collision = 6.8;
+  EXPECT_FALSE(holds("resumed_after_collision", f));
+  f.min_goal_distance_after_collision = 3.0;
+  EXPECT_TRUE(holds("resumed_after_collision", f));
 }
 
 TEST(Expectations, PlannerRestartedNeedsItActiveAfterTheFault) {

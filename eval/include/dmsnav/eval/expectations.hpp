@@ -28,6 +28,10 @@ struct EpisodeFacts {
   double path_length{0.0};  ///< m travelled (truth)
   /// Path length (truth) when the first collision began; nothing without a collision.
   std::optional<double> path_length_at_first_collision{};
+  /// Straight-line distance (truth) to the goal when the first collision began, and the smallest
+  /// one after it; nothing without a goal or a collision.
+  std::optional<double> goal_distance_at_first_collision{};
+  std::optional<double> min_goal_distance_after_collision{};
   double start_goal_distance{0.0};  ///< m, straight line, at t = 0 (truth)
   double min_goal_distance{0.0};    ///< m, smallest straight-line distance to the goal (truth)
   double min_battery{100.0};        ///< %, lowest level seen
@@ -48,7 +52,8 @@ std::string knownExpectationList();
 std::string expectationKey(const Expectation& expectation);
 bool expectationHolds(const Expectation& expectation, const EpisodeFacts& facts);
 
-/// Metres the robot must travel after its first collision to count as having resumed.
+/// Metres the robot must get closer to its goal after its first collision (or, without a goal,
+/// travel) to count as having resumed.
 inline constexpr double kResumeDistance = 0.5;
 /// Metres of approach toward the goal that still count as "did not set off".
 inline constexpr double kSetOffDistance = 0.5;
