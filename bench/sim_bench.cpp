@@ -84,6 +84,25 @@ void BM_LidarScan360(benchmark::State& state, const char* world) {
   }
   state.counters["beams"] = 360;
 }
+// The whole LIDAR driver tick (ray cast, noise, message, publish) inside the simulator: the
+// LIDAR runs at 1 kHz and every other sensor almost never, so one simulated second is 1,000 scans
+// plus 100 physics steps (about 2 % of the time, see BM_SimulatorRealTimeFactor).
+void BM_LidarDriverScan(benchmark::State& state) {
+  sim::WorldConfig config = dynamicWorld();
+  config.lidar.rate_hz = 1000.0;
+  config.imu.rate_hz = config.odom.rate_hz = config.bumper.rate_hz = config.battery.rate_hz = 1e-3;
+  Bus bus;
+  Executor executor(bus);
+  sim::Simulation simulation(config, bus, executor);
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1.0;
+    executor.runUntil(Time::fromSeconds(t));
+  }
+  state.SetItemsProcessed(state.iterations() * 1000);  // items/s = scans per CPU second
+}
+BENCHMARK(BM_LidarDriverScan)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_LidarScan360, dynamic_world, "dynamic_world")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_LidarScan360, house, "house")->Unit(benchmark::kMicrosecond);
 
