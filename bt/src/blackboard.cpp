@@ -49,19 +49,8 @@ std::string anyTypeName(const std::any& value) {
 }  // namespace detail
 
 namespace {
-bool isPrivateKey(const std::string& key) { return !key.empty() && key.front() == '_'; }
+bool isPrivateKey(std::string_view key) { return !key.empty() && key.front() == '_'; }
 }  // namespace
-
-std::pair<const Blackboard*, std::string> Blackboard::resolve(const std::string& key) const {
-  if (!key.empty() && key.front() == '@') return {&root(), key.substr(1)};
-  if (storage_.count(key) != 0) return {this, key};
-  if (parent_ != nullptr) {
-    auto it = remapping_.find(key);
-    if (it != remapping_.end()) return parent_->resolve(it->second);
-    if (autoremap_ && !isPrivateKey(key)) return parent_->resolve(key);
-  }
-  return {nullptr, key};
-}
 
 Blackboard* Blackboard::resolveMutable(const std::string& key, std::string& local_key) {
   // Mirrors BT.CPP's createEntryImpl: an entry that does not exist yet is created where the
@@ -78,14 +67,19 @@ Blackboard* Blackboard::resolveMutable(const std::string& key, std::string& loca
   return this;
 }
 
-const Blackboard::Entry* Blackboard::getEntry(const std::string& key) const {
-  auto [owner, local] = resolve(key);
-  if (owner == nullptr) return nullptr;
-  auto it = owner->storage_.find(local);
-  return it == owner->storage_.end() ? nullptr : &it->second;
+const Blackboard::Entry* Blackboard::getEntry(std::string_view key) const {
+  // Walks up without copying the key (this is on every getInput); only "@" allocates.
+  if (!key.empty() && key.front() == '@') return root().getEntry(key.substr(1));
+  auto it = storage_.find(key);
+  if (it != storage_.end()) return &it->second;
+  if (parent_ == nullptr) return nullptr;
+  auto remap = remapping_.find(key);
+  if (remap != remapping_.end()) return parent_->getEntry(remap->second);
+  if (autoremap_ && !isPrivateKey(key)) return parent_->getEntry(key);
+  return nullptr;
 }
 
-Blackboard::Entry* Blackboard::getEntry(const std::string& key) {
+Blackboard::Entry* Blackboard::getEntry(std::string_view key) {
   return const_cast<Entry*>(static_cast<const Blackboard*>(this)->getEntry(key));
 }
 

@@ -153,9 +153,8 @@ void TreeNode::notify(NodeStatus previous, NodeStatus next) {
   for (const auto& [id, observer] : config_.context->observers) observer(t, *this, previous, next);
 }
 
-Expected<const std::any*> TreeNode::findInputValue(const std::string& key, std::string& text,
-                                                   std::optional<std::string>& bb_key,
-                                                   bool& literal) const {
+Expected<const std::any*> TreeNode::findInputValue(const std::string& key, const std::string*& text,
+                                                   std::string_view& bb_key) const {
   auto it = config_.input_ports.find(key);
   if (it == config_.input_ports.end()) {
     if (config_.manifest != nullptr) {
@@ -169,10 +168,13 @@ Expected<const std::any*> TreeNode::findInputValue(const std::string& key, std::
     return Unexpected("getInput(" + key + ") of node " + fullPath() +
                       ": the port is neither set in the XML nor has a default");
   }
-  text = it->second;
-  bb_key = remappedKey(key, text);
-  if (!bb_key) {
-    literal = true;
+  text = &it->second;
+  const std::string_view value = it->second;
+  if (value == "{=}" || value == "=") {
+    bb_key = key;
+  } else if (isBlackboardPointer(value)) {
+    bb_key = value.substr(1, value.size() - 2);
+  } else {
     auto parsed = config_.parsed_literals.find(key);
     if (parsed != config_.parsed_literals.end()) return &parsed->second;
     return static_cast<const std::any*>(nullptr);
@@ -180,10 +182,10 @@ Expected<const std::any*> TreeNode::findInputValue(const std::string& key, std::
   if (config_.blackboard == nullptr) {
     return Unexpected("getInput(" + key + ") of node " + fullPath() + ": no blackboard");
   }
-  const Blackboard::Entry* entry = config_.blackboard->getEntry(*bb_key);
+  const Blackboard::Entry* entry = config_.blackboard->getEntry(bb_key);
   if (entry == nullptr || !entry->value.has_value()) {
     return Unexpected("getInput(" + key + ") of node " + fullPath() +
-                      ": the blackboard has no value for [" + *bb_key + "]");
+                      ": the blackboard has no value for [" + std::string(bb_key) + "]");
   }
   return &entry->value;
 }

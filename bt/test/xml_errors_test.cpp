@@ -88,3 +88,74 @@ TEST(XmlErrors, BlackboardEntryUsedWithTwoTypes) {
 
 }  // namespace
 }  // namespace dmsnav::bt
+
+namespace dmsnav::bt {
+namespace {
+
+struct BadXmlCase {
+  const char* xml;
+  const char* field;  // the InputError's field
+};
+
+// One case per class of malformed document (STYLE 7: a test per class of bad input).
+const BadXmlCase kBadDocuments[] = {
+    {"<rooot/>", "root"},
+    {"<root BTCPP_format=\"5\"/>", "root.BTCPP_format"},
+    {"<root BTCPP_format=\"4\"><Tree ID=\"x\"/></root>", "<Tree>"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree><AlwaysSuccess/></BehaviorTree>"
+     "<BehaviorTree><AlwaysSuccess/></BehaviorTree></root>",
+     "BehaviorTree.ID"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"/></root>", "BehaviorTree[A]"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>"
+     "<BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree></root>",
+     "BehaviorTree.ID"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree "
+     "ID=\"Sequence\"><AlwaysSuccess/></BehaviorTree></root>",
+     "BehaviorTree.ID"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><Action/></BehaviorTree></root>",
+     "<Action>.ID"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><AlwaysSuccess "
+     "ID=\"x\"/></BehaviorTree></root>",
+     "<AlwaysSuccess>.ID"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><SubTree ID=\"B\"><AlwaysSuccess/></SubTree>"
+     "</BehaviorTree></root>",
+     "<SubTree>"},
+    {"<root BTCPP_format=\"4\"><TreeNodesModel><Widget ID=\"W\"/></TreeNodesModel></root>",
+     "TreeNodesModel.<Widget>"},
+    {"<root BTCPP_format=\"4\"><TreeNodesModel><Action/></TreeNodesModel></root>", "<Action>.ID"},
+    {"<root BTCPP_format=\"4\"><TreeNodesModel/><TreeNodesModel/></root>", "<TreeNodesModel>"},
+    {"<root BTCPP_format=\"4\"><include/></root>", "include.path"},
+    {"<root BTCPP_format=\"4\"><include path=\"x.xml\" ros_pkg=\"nav2\"/></root>",
+     "include.ros_pkg"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><SubTree ID=\"B\" _autoremap=\"yes\"/>"
+     "</BehaviorTree><BehaviorTree ID=\"B\"><AlwaysSuccess/></BehaviorTree></root>",
+     "<SubTree>._autoremap"},
+    {"<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><SubTree ID=\"B\" _x=\"2\"/>"
+     "</BehaviorTree><BehaviorTree ID=\"B\"><AlwaysSuccess/></BehaviorTree></root>",
+     "<SubTree>._x"},
+};
+
+TEST(XmlErrors, EveryClassOfMalformedDocumentIsAnInputError) {
+  for (const BadXmlCase& c : kBadDocuments) {
+    BtFactory factory;
+    try {
+      factory.registerBehaviorTreeFromText(c.xml);
+      Tree tree = factory.createTree(factory.registeredBehaviorTrees().at(0));
+      ADD_FAILURE() << "accepted: " << c.xml;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), c.field) << c.xml << "\n" << e.what();
+    }
+  }
+}
+
+TEST(XmlErrors, SeveralTreesNeedMainTreeToExecute) {
+  BtFactory factory;
+  EXPECT_THROW(factory.createTreeFromText(
+                   "<root BTCPP_format=\"4\"><BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>"
+                   "<BehaviorTree ID=\"B\"><AlwaysSuccess/></BehaviorTree></root>"),
+               InputError);
+  EXPECT_THROW(factory.createTree("Unknown"), InputError);
+}
+
+}  // namespace
+}  // namespace dmsnav::bt

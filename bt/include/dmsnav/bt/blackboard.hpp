@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <typeindex>
 #include <vector>
 
@@ -55,8 +56,8 @@ class Blackboard {
   Expected<T> get(const std::string& key) const;
 
   /// The entry key resolves to, or null.
-  const Entry* getEntry(const std::string& key) const;
-  Entry* getEntry(const std::string& key);
+  const Entry* getEntry(std::string_view key) const;
+  Entry* getEntry(std::string_view key);
   /// Finds or creates the entry for key, typed by `info` when it is not yet typed. Throws
   /// std::logic_error when the entry already has a different type.
   Entry& createEntry(const std::string& key, const PortInfo& info);
@@ -80,15 +81,13 @@ class Blackboard {
   void setClock(const std::function<Time()>* clock) { clock_ = clock; }
 
  private:
-  /// The blackboard and local key that `key` refers to, or {null, ""} when it would be local.
-  std::pair<const Blackboard*, std::string> resolve(const std::string& key) const;
   Blackboard* resolveMutable(const std::string& key, std::string& local_key);
   void stamp(Entry& entry) const;
   Entry& entryForWrite(const std::string& key);
 
   Blackboard* parent_;
-  std::map<std::string, Entry> storage_{};
-  std::map<std::string, std::string> remapping_{};
+  std::map<std::string, Entry, std::less<>> storage_{};
+  std::map<std::string, std::string, std::less<>> remapping_{};
   bool autoremap_{false};
   const std::function<Time()>* clock_{nullptr};
 };

@@ -165,10 +165,11 @@ class TreeNode {
   void runPostConditions(NodeStatus status);
   void runScript(const ScriptProgram* program);
   void notify(NodeStatus previous, NodeStatus next);
-  /// The stored value for an input port; null (with `literal` set) for a literal that was not
-  /// parsed at load.
-  Expected<const std::any*> findInputValue(const std::string& key, std::string& text,
-                                           std::optional<std::string>& bb_key, bool& literal) const;
+  /// The stored value for an input port; null for a literal that was not parsed at load.
+  /// `text` is the port's XML text (null for a typed default), `bb_key` the blackboard key it
+  /// refers to (empty for a literal).
+  Expected<const std::any*> findInputValue(const std::string& key, const std::string*& text,
+                                           std::string_view& bb_key) const;
 
   std::string name_;
   NodeConfig config_;
@@ -179,19 +180,19 @@ class TreeNode {
 
 template <typename T>
 Expected<T> TreeNode::getInput(const std::string& key) const {
-  std::string text;
-  std::optional<std::string> bb_key;
-  bool literal = false;
-  auto found = findInputValue(key, text, bb_key, literal);
+  const std::string* text = nullptr;
+  std::string_view bb_key;
+  auto found = findInputValue(key, text, bb_key);
   if (!found) return Unexpected(found.error());
+  const bool literal = text != nullptr && bb_key.empty();
   if constexpr (std::is_same_v<T, std::string>) {
-    if (literal) return text;  // the XML text itself, not a re-formatted parsed value
+    if (literal) return *text;  // the XML text itself, not a re-formatted parsed value
   }
   const std::any* value = *found;
   if (value == nullptr) {
     // A literal that was not parsed at load (the port has no converter for its type).
     try {
-      return convertFromString<T>(text);
+      return convertFromString<T>(*text);
     } catch (const std::exception& e) {
       return Unexpected("getInput(" + key + ") of node " + fullPath() + ": " + e.what());
     }
@@ -205,9 +206,10 @@ Expected<T> TreeNode::getInput(const std::string& key) const {
   }
   auto result = anyCast<T>(*value);
   if (!result) {
-    return Unexpected("getInput(" + key + ") of node " + fullPath() +
-                      (bb_key ? " (blackboard [" + *bb_key + "])" : std::string{}) + ": " +
-                      result.error());
+    return Unexpected(
+        "getInput(" + key + ") of node " + fullPath() +
+        (bb_key.empty() ? std::string{} : " (blackboard [" + std::string(bb_key) + "])") + ": " +
+        result.error());
   }
   return result;
 }
