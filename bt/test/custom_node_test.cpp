@@ -101,5 +101,60 @@ TEST(CustomNode, ImplementationReplacesAModelButNotAnotherImplementation) {
   EXPECT_THROW(factory.registerNodeType<Thrower>("Thrower"), std::logic_error);
 }
 
+enum class DockState { UNDOCKED = 0, DOCKED = 1 };
+
+TEST(CustomNode, EnumPortsAcceptScriptingEnumNames) {
+  BtFactory factory;
+  factory.registerScriptingEnum("DOCKED", 1);
+  DockState seen = DockState::UNDOCKED;
+  factory.registerSimpleAction("Dock",
+                               [&seen](TreeNode& node) {
+                                 seen = node.getInput<DockState>("state").value();
+                                 return NodeStatus::SUCCESS;
+                               },
+                               {InputPort<DockState>("state")});
+  factory.createTreeFromText(mainTree(R"(<Dock state="DOCKED"/>)")).tickOnce();
+  EXPECT_EQ(seen, DockState::DOCKED);
+  EXPECT_THROW(factory.createTreeFromText(mainTree(R"(<Dock state="FLOATING"/>)")), InputError);
+}
+
+TEST(CustomNode, AtKeyInABraceReferenceMeansTheRootBlackboard) {
+  BtFactory factory;
+  factory.registerSimpleAction("Publish",
+                               [](TreeNode& node) {
+                                 return node.setOutput("out", node.getInput<int>("in").value() + 1)
+                                            ? NodeStatus::SUCCESS
+                                            : NodeStatus::FAILURE;
+                               },
+                               {InputPort<int>("in"), OutputPort<int>("out")});
+  factory.registerBehaviorTreeFromText(R"(<root BTCPP_format="4">
+    <BehaviorTree ID="Main"><SubTree ID="Inner"/></BehaviorTree>
+    <BehaviorTree ID="Inner"><Publish in="{@counter}" out="{@counter}"/></BehaviorTree></root>)");
+  Tree tree = factory.createTree("Main");
+  tree.rootBlackboard().set("counter", 41);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+  EXPECT_EQ(tree.rootBlackboard().get<int>("counter").value(), 42);
+}
+
+class NeedsPort : public SyncActionNode {
+ public:
+  NeedsPort(const std::string& name, const NodeConfig& config) : SyncActionNode(name, config) {}
+  static PortsList providedPorts() { return {InputPort<double>("speed")}; }
+
+ protected:
+  NodeStatus tick() override {
+    return getInput<double>("speed") ? NodeStatus::SUCCESS : NodeStatus::FAILURE;
+  }
+};
+
+TEST(CustomNode, AMissingInputIsAnErrorTextNotAnException) {
+  BtFactory factory;
+  factory.registerNodeType<NeedsPort>("NeedsPort");
+  Tree tree = factory.createTreeFromText(mainTree(R"(<NeedsPort speed="{unset}"/>)"));
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::FAILURE);
+  tree.rootBlackboard().set("unset", 0.3);
+  EXPECT_EQ(tree.tickOnce(), NodeStatus::SUCCESS);
+}
+
 }  // namespace
 }  // namespace dmsnav::bt
