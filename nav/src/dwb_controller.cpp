@@ -67,6 +67,17 @@ DwbController::DwbController(const DwbParams& params, double control_period_s)
   for (const auto& c : params.critics) {
     if (auto critic = makeCritic(c, params)) critics_.push_back(std::move(critic));
   }
+  // PathDist and PathAlign build the same grid: the later one in the list reuses it.
+  MapGridCritic* first_path = nullptr;
+  for (auto& c : critics_) {
+    if (c->name() != "PathDist" && c->name() != "PathAlign") continue;
+    auto* grid = static_cast<MapGridCritic*>(c.get());
+    if (first_path == nullptr) {
+      first_path = grid;
+    } else {
+      grid->shareGridWith(first_path);
+    }
+  }
 }
 
 void DwbController::setPlan(const std::vector<Pose2D>& plan) {
@@ -193,7 +204,7 @@ ControlResult DwbController::computeVelocityCommands(const Costmap2D& costmap, c
     result.error = ControlError::kEmptyPlan;  // "Resulting plan has 0 poses in it."
     return result;
   }
-  const CriticData data{&costmap, pose, velocity, goal, &transformed_, now};
+  const CriticData data{&costmap, pose, velocity, goal, &transformed_, now, ++cycle_};
   for (auto& c : critics_) c->prepare(data);
   double best_score = -1.0;
   for (const Pose2D& twist : velocitySamples(velocity)) {

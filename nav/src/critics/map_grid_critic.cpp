@@ -98,6 +98,8 @@ void MapGridCritic::propagate(std::vector<Cell> seeds) {
 bool MapGridCritic::prepare(const CriticData& data) {
   costmap_ = data.costmap;
   zero_scale_ = false;
+  grid_ = &values_;
+  grid_ready_ = false;
   if (kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign) {
     const double dx = data.pose.x - data.goal.x;
     const double dy = data.pose.y - data.goal.y;
@@ -106,6 +108,15 @@ bool MapGridCritic::prepare(const CriticData& data) {
       zero_scale_ = true;
       return true;
     }
+  }
+  prepared_cycle_ = data.cycle;
+  if (share_from_ != nullptr && share_from_->grid_ready_ &&
+      share_from_->prepared_cycle_ == data.cycle) {
+    grid_ = share_from_->grid_;
+    obstacle_score_ = share_from_->obstacle_score_;
+    unreachable_score_ = share_from_->unreachable_score_;
+    grid_ready_ = true;
+    return true;
   }
   resetGrid();
   std::vector<Pose2D> plan = *data.plan;
@@ -139,12 +150,12 @@ bool MapGridCritic::prepare(const CriticData& data) {
     if (last) seeds.push_back(*last);
   }
   if (!started) return false;
-  for (const auto& s : seeds) values_[costmap_->index(s.x, s.y)] = 0.0;
   propagate(std::move(seeds));
+  grid_ready_ = true;
   return true;
 }
 
-double MapGridCritic::valueAt(Cell cell) const { return values_[costmap_->index(cell.x, cell.y)]; }
+double MapGridCritic::valueAt(Cell cell) const { return (*grid_)[costmap_->index(cell.x, cell.y)]; }
 
 std::optional<double> MapGridCritic::scorePose(const Pose2D& pose) const {
   const Pose2D p = (kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign)
@@ -152,7 +163,7 @@ std::optional<double> MapGridCritic::scorePose(const Pose2D& pose) const {
                        : pose;
   const auto c = costmap_->worldToMap(p.position());
   if (!c) return std::nullopt;  // "Trajectory Goes Off Grid."
-  return values_[costmap_->index(c->x, c->y)];
+  return (*grid_)[costmap_->index(c->x, c->y)];
 }
 
 std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {

@@ -60,6 +60,7 @@ class DwbController {
   std::vector<Pose2D> plan_;
   std::vector<Pose2D> transformed_;
   std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
+  uint64_t cycle_{0};
 };
 
 }  // namespace dmsnav::nav

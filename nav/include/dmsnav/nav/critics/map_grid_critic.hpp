@@ -28,6 +28,9 @@ class MapGridCritic : public TrajectoryCritic {
   /// The grid value at a cell (tests).
   double valueAt(Cell cell) const;
   double obstacleScore() const { return obstacle_score_; }
+  /// PathDist and PathAlign seed the same cells, so one may reuse the other's grid when that one
+  /// was prepared in the same cycle (an optimisation; the grid is identical).
+  void shareGridWith(const MapGridCritic* other) { share_from_ = other; }
   double unreachableScore() const { return unreachable_score_; }
 
  private:
@@ -40,6 +43,10 @@ class MapGridCritic : public TrajectoryCritic {
   bool zero_scale_{false};
   const Costmap2D* costmap_{nullptr};
   std::vector<double> values_;
+  const std::vector<double>* grid_{&values_};  ///< values_ or the shared critic's
+  const MapGridCritic* share_from_{nullptr};
+  uint64_t prepared_cycle_{0};
+  bool grid_ready_{false};
   struct QueuedCell {
     int x{0};
     int y{0};

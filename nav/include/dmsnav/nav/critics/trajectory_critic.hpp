@@ -29,6 +29,7 @@ struct CriticData {
   Pose2D goal{};                             ///< last pose of the global plan, costmap frame
   const std::vector<Pose2D>* plan{nullptr};  ///< transformed (pruned) plan, costmap frame
   Time now{};
+  uint64_t cycle{0};  ///< increases every controller cycle
 };
 
 class TrajectoryCritic {
