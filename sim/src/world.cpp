@@ -154,8 +154,8 @@ Proximity World::staticProximity(const Box& box, double care) const {
   for (std::size_t i = 0; i < objects_.size(); ++i) {
     const double bound =
         distance(box.center, object_boxes_[i].center) - box.radius() - object_boxes_[i].radius();
-    if (bound >= std::min(care, out.distance)) continue;
-    const double d = objectDistance(i, box);
+    // Far objects contribute their bound, so the result stays a lower bound beyond `care`.
+    const double d = bound >= care ? bound : objectDistance(i, box);
     if (d < out.distance) out = {d, ContactKind::kObject};
   }
   return out;

@@ -23,7 +23,7 @@ class World {
   World(const msg::OccupancyGrid& map, const std::vector<ObjectConfig>& objects);
 
   /// Distance from `box` to the nearest wall cell or object. Exact when below `care` (m);
-  /// otherwise any value >= care (a cheap bound from the distance field).
+  /// otherwise a lower bound on it that is >= care (cheap: from the distance field).
   Proximity staticProximity(const Box& box, double care) const;
   /// Distance (m) from `p` to the nearest wall surface, approximate to a cell, and the unit
   /// direction pointing away from it; for the social force.
