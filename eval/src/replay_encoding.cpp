@@ -20,12 +20,10 @@ std::string base64(const std::vector<uint8_t>& bytes) {
   return out;
 }
 
-std::string encodeIntStream(const std::vector<int64_t>& values) {
+std::string encodeIntStream(const std::vector<int64_t>& values, std::size_t stride) {
   std::vector<uint8_t> bytes;
-  int64_t previous = 0;
-  for (int64_t value : values) {
-    const int64_t delta = value - previous;
-    previous = value;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const int64_t delta = values[i] - (i >= stride ? values[i - stride] : 0);
     uint64_t zigzag = (static_cast<uint64_t>(delta) << 1) ^ static_cast<uint64_t>(delta >> 63);
     do {
       uint8_t byte = zigzag & 0x7F;

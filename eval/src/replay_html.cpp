@@ -36,7 +36,7 @@ class PointStream {
     has_previous_ = true;
   }
   Json json() const {
-    return Json{{"n", encodeIntStream(counts_)}, {"xy", encodeIntStream(coords_)}};
+    return Json{{"n", encodeIntStream(counts_)}, {"xy", encodeIntStream(coords_, 2)}};
   }
 
  private:
@@ -110,19 +110,19 @@ Json framesJson(const std::vector<const ReplayFrame*>& frames, std::size_t max_s
     }
     costmap.push_back(frame->local_costmap);
   }
-  return Json{
-      {"count", frames.size()},
-      {"t", encodeIntStream(t)},
-      {"x", encodeIntStream(x)},
-      {"y", encodeIntStream(y)},
-      {"theta", encodeIntStream(theta)},
-      {"scan", scan.json()},
-      {"peds", pedestrians.json()},
-      {"gplan", global_plan.json()},
-      {"lplan", local_plan.json()},
-      {"blobs", blobs.json()},
-      {"tracks", Json{{"n", encodeIntStream(track_counts)}, {"v", encodeIntStream(track_values)}}},
-      {"costmap", encodeIntStream(costmap)}};
+  return Json{{"count", frames.size()},
+              {"t", encodeIntStream(t)},
+              {"x", encodeIntStream(x)},
+              {"y", encodeIntStream(y)},
+              {"theta", encodeIntStream(theta)},
+              {"scan", scan.json()},
+              {"peds", pedestrians.json()},
+              {"gplan", global_plan.json()},
+              {"lplan", local_plan.json()},
+              {"blobs", blobs.json()},
+              {"tracks",
+               Json{{"n", encodeIntStream(track_counts)}, {"v", encodeIntStream(track_values, 4)}}},
+              {"costmap", encodeIntStream(costmap)}};
 }
 
 Json polygonJson(const Polygon& polygon) {

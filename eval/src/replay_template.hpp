@@ -66,16 +66,17 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
     for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
     return out;
   }
-  // Inverse of encodeIntStream: base64 -> varints -> zigzag -> running sum.
-  function ints(text) {
+  // Inverse of encodeIntStream: base64 -> varints -> zigzag -> sum with the value `stride` back.
+  function ints(text, stride) {
+    const k = stride || 1;
     const b = bytes(text);
     const out = [];
-    let value = 0, scale = 1, previous = 0;
+    let value = 0, scale = 1;
     for (let i = 0; i < b.length; i++) {
       value += (b[i] & 127) * scale;
       if (b[i] & 128) { scale *= 128; continue; }
-      previous += (value % 2 === 1) ? -(value + 1) / 2 : value / 2;
-      out.push(previous);
+      const delta = (value % 2 === 1) ? -(value + 1) / 2 : value / 2;
+      out.push(out.length >= k ? out[out.length - k] + delta : delta);
       value = 0; scale = 1;
     }
     return out;
@@ -88,7 +89,7 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
     return out;
   }
   function pointLists(stream, count, origin) {
-    const n = ints(stream.n), xy = ints(stream.xy), out = [];
+    const n = ints(stream.n), xy = ints(stream.xy, 2), out = [];
     let k = 0, previous = [];
     for (let f = 0; f < count; f++) {
       if (n[f] < 0) { out.push(previous); continue; }
@@ -115,7 +116,7 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const gplan = pointLists(D.frames.gplan, count, null);
   const lplan = pointLists(D.frames.lplan, count, null);
   const blobs = pointLists(D.frames.blobs, count, null);
-  const trackN = ints(D.frames.tracks.n), trackV = ints(D.frames.tracks.v).map(v => v / 100);
+  const trackN = ints(D.frames.tracks.n), trackV = ints(D.frames.tracks.v, 4).map(v => v / 100);
   const tracks = [];
   for (let f = 0, k = 0; f < count; f++) {
     const list = [];
@@ -391,7 +392,9 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
     info.appendChild(span);
   });
   strip.width = view.width;
-  window.dmsnavReplay = { count: count, seek: seekFrame, frame: () => frame, play: setPlaying };
+  window.dmsnavReplay = { count: count, seek: seekFrame, frame: () => frame, play: setPlaying,
+                          robot: i => [X[i], Y[i], TH[i]], scan: i => scan[i],
+                          bounds: [map.ox, map.oy, map.ox + worldW, map.oy + worldH] };
   seekFrame(0);
 })();
 </script>

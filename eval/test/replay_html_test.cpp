@@ -130,6 +130,8 @@ TEST(ReplayHtml, AnEmptyReplayStillRenders) {
 TEST(ReplayEncoding, IntStreamIsDeltaZigzagVarintBase64) {
   // 0 -> delta 0 -> 0x00; 1 -> +1 -> 0x02; -1 -> -2 -> 3 -> 0x03; 64 -> +65 -> 130 -> 0x82 0x01.
   EXPECT_EQ(encodeIntStream({0, 1, -1, 64}), base64({0x00, 0x02, 0x03, 0x82, 0x01}));
+  // Stride 2: x and y each against their own previous value (10 -> 20 -> +10 twice, 5 -> 6 -> +1).
+  EXPECT_EQ(encodeIntStream({10, 5, 20, 6}, 2), base64({20, 10, 20, 2}));
   EXPECT_EQ(base64({'M', 'a', 'n'}), "TWFu");
   EXPECT_EQ(base64({'M', 'a'}), "TWE=");
   EXPECT_EQ(encodeRunLength({5, 5, 5, 7}), base64({5, 3, 7, 1}));

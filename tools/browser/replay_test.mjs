@@ -46,6 +46,26 @@ try {
   const count = await page.evaluate(() => window.dmsnavReplay.count);
   check(count > 1, `the replay has frames (${count})`);
 
+  // The decoded data is where the episode was: the robot starts at the scenario's start pose
+  // (START=x,y, default dynamic_world's 1.0,2.5) and every LIDAR point lies in the map.
+  const start = (process.env.START || "1.0,2.5").split(",").map(Number);
+  const robot0 = await page.evaluate(() => window.dmsnavReplay.robot(0));
+  check(Math.hypot(robot0[0] - start[0], robot0[1] - start[1]) < 0.05,
+        `the robot starts at the start pose (${robot0.slice(0, 2).join(", ")})`);
+  const scanOk = await page.evaluate(() => {
+    const r = window.dmsnavReplay, b = r.bounds;
+    let points = 0, outside = 0;
+    for (let i = 0; i < r.count; i++) {
+      for (const p of r.scan(i)) {
+        points++;
+        if (p[0] < b[0] - 0.2 || p[0] > b[2] + 0.2 || p[1] < b[1] - 0.2 || p[1] > b[3] + 0.2) outside++;
+      }
+    }
+    return { points, outside };
+  });
+  check(scanOk.points > 0 && scanOk.outside === 0,
+        `LIDAR points decode inside the map (${scanOk.points} points, ${scanOk.outside} outside)`);
+
   const picture = () => page.evaluate(() => document.getElementById("view").toDataURL());
   const inked = await page.evaluate(() => {
     const canvas = document.getElementById("view");
