@@ -90,6 +90,20 @@ const json& member(const json& object, const std::string& key, const std::string
   return object.at(key);
 }
 
+ordered_json poseJson(const Pose2D& pose) {
+  return ordered_json::array({rounded(pose.x), rounded(pose.y), rounded(pose.theta)});
+}
+
+std::optional<Pose2D> poseFromJson(const json& j, const std::string& key) {
+  if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
+  const json& v = j.at(key);
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
+      !v[2].is_number()) {
+    malformed(key, "[x, y, theta] numbers", v);
+  }
+  return Pose2D{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
 double numberAt(const json& object, const std::string& key, const std::string& path) {
   const json& v = member(object, key, path);
   if (!v.is_number()) malformed(path + key, "a number", v);
@@ -180,6 +194,8 @@ nlohmann::ordered_json toJson(const EpisodeResult& result) {
   for (const Event& e : result.events) events.push_back(eventJson(e));
   out["events"] = events;
   if (!result.error_message.empty()) out["error"] = result.error_message;
+  out["start"] = poseJson(result.start);
+  out["goal"] = result.goal ? poseJson(*result.goal) : ordered_json(nullptr);
   out["trajectory_hash"] = hashText(result.trajectory_hash);
   return out;
 }
@@ -214,6 +230,8 @@ EpisodeResult episodeFromJson(const nlohmann::ordered_json& j) {
     out.events.push_back(eventFromJson(events[i], "events[" + std::to_string(i) + "]"));
   }
   if (j.contains("error")) out.error_message = stringAt(j, "error", "");
+  out.start = poseFromJson(j, "start").value_or(Pose2D{});
+  out.goal = poseFromJson(j, "goal");
   if (j.contains("trajectory_hash")) {
     const std::string text = stringAt(j, "trajectory_hash", "");
     try {

@@ -196,6 +196,8 @@ EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint6
   result.scenario = scenario.name;
   result.system = system;
   result.seed = seed;
+  result.start = poses.start;
+  result.goal = poses.goal;
   const EpisodeFacts facts = observer.finish(progress.goal_reached);
   bool all_held = true, reach_goal_expected = false;
   result.expectations = judge(scenario, facts, all_held, reach_goal_expected);

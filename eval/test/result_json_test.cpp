@@ -33,6 +33,8 @@ EpisodeResult sample() {
                             {"duration", 3.0},
                             {"success", true}}});
   r.trajectory_hash = 0x0123456789abcdefULL;
+  r.start = {1.0, 2.5, 0.0};
+  r.goal = Pose2D{9.0, 2.5, 0.25};
   return r;
 }
 
@@ -77,6 +79,9 @@ TEST(ResultJson, RoundTripsExactly) {
   EXPECT_EQ(back.events[0].text("target"), "lidar");
   EXPECT_EQ(back.expectations[2].first, "restarted:lidar");
   EXPECT_EQ(back.metrics.recoveries.at("drive_on_heading"), 2);
+  EXPECT_EQ(back.start, (Pose2D{1.0, 2.5, 0.0}));
+  ASSERT_TRUE(back.goal.has_value());
+  EXPECT_DOUBLE_EQ(back.goal->theta, 0.25);
   // Event value types survive: int stays int, double stays double.
   EXPECT_TRUE(std::holds_alternative<int64_t>(back.events[0].fields[2].second));
   EXPECT_TRUE(std::holds_alternative<double>(back.events[0].fields[3].second));

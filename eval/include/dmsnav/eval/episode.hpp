@@ -49,6 +49,9 @@ struct EpisodeResult {
   EpisodeMetrics metrics{};
   std::vector<Event> events{};
   std::string error_message{};  ///< outcome error: what went wrong
+  /// The start and goal actually used (random ones resolved), map frame.
+  Pose2D start{};
+  std::optional<Pose2D> goal{};
   uint64_t trajectory_hash{0};
 };
 
