@@ -72,7 +72,10 @@ struct GroundTruth {
 
 class Simulation {
  public:
-  /// Registers the physics (priority -100) and sensor components on `executor`.
+  /// Registers the physics (priority -100, first tick one physics period in) and the sensor
+  /// components (first tick now) on `executor`, by reference: the executor must not run after
+  /// the Simulation is destroyed. Throws InputError for an unusable config (bad rates, a rotated
+  /// map origin, a pedestrian without a path, a fault whose target and kind do not match).
   Simulation(const WorldConfig& config, Bus& bus, Executor& executor);
   ~Simulation();
   Simulation(const Simulation&) = delete;
