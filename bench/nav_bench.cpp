@@ -13,8 +13,8 @@
 #include "dmsnav/nav/dwb_controller.hpp"
 #include "dmsnav/nav/footprint.hpp"
 #include "dmsnav/nav/layers/inflation_layer.hpp"
-#include "dmsnav/nav/navfn_planner.hpp"
 #include "dmsnav/nav/nav_params.hpp"
+#include "dmsnav/nav/navfn_planner.hpp"
 
 namespace dmsnav::nav {
 namespace {

@@ -41,7 +41,9 @@ std::vector<Pose2D> adjustPlanResolution(const std::vector<Pose2D>& plan, double
 }
 
 MapGridCritic::MapGridCritic(const CriticParams& params, Kind kind)
-    : TrajectoryCritic(params), kind_(kind), aggregation_(params.aggregation_type) {
+    : TrajectoryCritic(params), kind_(kind) {
+  if (params.aggregation_type == "sum") aggregation_ = Aggregation::kSum;
+  if (params.aggregation_type == "product") aggregation_ = Aggregation::kProduct;
   if (auto it = params.values.find("forward_point_distance"); it != params.values.end()) {
     forward_point_distance_ = it->second;
   }
@@ -167,15 +169,15 @@ std::optional<double> MapGridCritic::scorePose(const Pose2D& pose) const {
 }
 
 std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {
-  double total = aggregation_ == "product" ? 1.0 : 0.0;
+  double total = aggregation_ == Aggregation::kProduct ? 1.0 : 0.0;
   for (const auto& pose : trajectory.poses) {
     const auto v = scorePose(pose);
     if (!v) return std::nullopt;
     // stop_on_failure (default true): obstacles and unreachable cells are illegal.
     if (*v == obstacle_score_ || *v == unreachable_score_) return std::nullopt;
-    if (aggregation_ == "last") {
+    if (aggregation_ == Aggregation::kLast) {
       total = *v;
-    } else if (aggregation_ == "sum") {
+    } else if (aggregation_ == Aggregation::kSum) {
       total += *v;
     } else if (*v > 0) {
       total *= *v;

@@ -37,8 +37,9 @@ class MapGridCritic : public TrajectoryCritic {
   void resetGrid();
   void propagate(std::vector<Cell> seeds);
   std::optional<double> scorePose(const Pose2D& pose) const;
+  enum class Aggregation { kLast, kSum, kProduct };
   Kind kind_;
-  std::string aggregation_;
+  Aggregation aggregation_{Aggregation::kLast};
   double forward_point_distance_{0.325};
   bool zero_scale_{false};
   const Costmap2D* costmap_{nullptr};
