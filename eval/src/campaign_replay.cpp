@@ -59,9 +59,12 @@ std::vector<std::filesystem::path> writeReplays(const CampaignPlan& plan,
     task_of[{task.scenario, task.system, task.seed}] = task.index;
   }
   std::vector<std::size_t> items;
+  std::map<std::size_t, const EpisodeResult*> counted;
   for (const EpisodeResult* result : choose(results, selection)) {
     auto it = task_of.find({result->scenario, result->system, result->seed});
-    if (it != task_of.end()) items.push_back(it->second);
+    if (it == task_of.end()) continue;
+    items.push_back(it->second);
+    counted[it->second] = result;
   }
   const std::filesystem::path replays = dir / "replays";
   std::filesystem::create_directories(replays);
@@ -82,11 +85,21 @@ std::vector<std::filesystem::path> writeReplays(const CampaignPlan& plan,
         EpisodeRun run = episode(plan.tasks[index], options);
         if (!run.replay) throw std::runtime_error("the episode recorded no replay");
         writeReplayHtml(*run.replay, path_of(index));
-        return path_of(index).string();
+        // Episodes are deterministic, so the rerun must be the episode the campaign counted.
+        const EpisodeResult& before = *counted.at(index);
+        const bool same = run.result.outcome == before.outcome &&
+                          run.result.trajectory_hash == before.trajectory_hash;
+        return (same ? "same\t" : "differs\t") + path_of(index).string();
       },
       [&](const WorkerReport& report) {
         if (report.ok) {
-          written.push_back(report.line);
+          const std::size_t tab = report.line.find('\t');
+          written.emplace_back(report.line.substr(tab + 1));
+          if (report.line.rfind("differs", 0) == 0) {
+            log << "warning: the replay " << written.back().string()
+                << " differs from the counted episode (outcome or trajectory): the episode is "
+                   "not deterministic\n";
+          }
         } else {
           const EpisodeTask& task = plan.tasks[report.item];
           log << "replay of " << task.scenario << " " << task.system << " seed " << task.seed

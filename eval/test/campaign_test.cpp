@@ -207,11 +207,27 @@ TEST(Campaign, ReplaysAreWrittenForFailuresOnly) {
   const auto files =
       writeReplays(plan, run.results, parseReplaySelection("failures"), fakeEpisode(), dir, 2, log);
   EXPECT_EQ(files.size(), failures) << log.str();
+  EXPECT_EQ(log.str().find("differs"), std::string::npos) << log.str();
   for (const auto& file : files) EXPECT_TRUE(std::filesystem::exists(file));
   const auto two = writeReplays(plan, run.results, parseReplaySelection("2"), fakeEpisode(),
                                 freshDir("replays2"), 1, log);
   EXPECT_EQ(two.size(), 2u);
   EXPECT_THROW(parseReplaySelection("some"), InputError);
+}
+
+TEST(Campaign, AReplayThatDiffersFromTheCountedEpisodeIsReported) {
+  const CampaignPlan plan = smallPlan();
+  const CampaignRun run = runCampaign(plan, fakeEpisode(), optionsFor(freshDir("nondet"), 1));
+  const EpisodeFunction base = fakeEpisode();
+  const EpisodeFunction drifting = [base](const EpisodeTask& task, const RunOptions& options) {
+    EpisodeRun episode = base(task, options);
+    episode.result.trajectory_hash += 1;  // as if recording changed the trajectory
+    return episode;
+  };
+  std::ostringstream log;
+  writeReplays(plan, run.results, parseReplaySelection("1"), drifting, freshDir("nondet_r"), 1,
+               log);
+  EXPECT_NE(log.str().find("differs from the counted episode"), std::string::npos) << log.str();
 }
 
 TEST(Campaign, ProgressLinesArePlainWhenNotATerminal) {
