@@ -104,7 +104,7 @@ TEST(Campaign, KilledMidwayThenResumedLosesAndDuplicatesNothing) {
       makePlan("kill", {{"a", "std", 20}, {"a", "dms", 20}, {"b", "std", 20}, {"b", "dms", 20}});
   const auto dir = freshDir("kill");
   testing::FakeEpisodeOptions slow;
-  slow.sleep_us = 20'000;
+  slow.sleep_us = 30'000;
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
