@@ -1,6 +1,7 @@
 // Seeded random start/goal pairs in the house map with the std stack and the kinematic test
 // double: success, time to goal and path length over the shortest path are printed. Six pairs by
-// default (a test must stay quick); DMSNAV_NAV_HOUSE_PAIRS=50 runs the full figure. The test
+// default (a test must stay quick); DMSNAV_NAV_HOUSE_PAIRS=50 runs the full figure and
+// DMSNAV_NAV_PARAMS=<file> lays a parameter file over the defaults for experiments. The test
 // asserts what the baseline must never do (touch a wall); the success rate is a measured figure
 // of the Nav2-equivalent baseline, reported in docs/nav.md, not a tuning target.
 
@@ -129,7 +130,10 @@ TEST(HouseGoals, StdReachesSeededRandomGoals) {
     test::UnicycleSim sim(bus, grid.map, so);
     executor.add(sim, 0);
     sim.publishStart();
-    NavStack stack({}, bus, executor);
+    NavStackOptions options;
+    // A diagnostic overlay (e.g. a critic list) for experiments; unset in CI.
+    if (const char* params = std::getenv("DMSNAV_NAV_PARAMS")) options.params_file = params;
+    NavStack stack(options, bus, executor);
     executor.runFor(Duration::fromMilliseconds(100));
     stack.navigateToPose(goal);
     const Time t0 = bus.now();
