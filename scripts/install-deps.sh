@@ -7,7 +7,11 @@ packages=(cmake ninja-build g++ clang libclang-rt-14-dev libgtest-dev libgmock-d
           libbenchmark-dev libyaml-cpp-dev libtinyxml2-dev nlohmann-json3-dev libpng-dev
           pkg-config clang-format)
 if [[ "${1:-}" == "--browser" ]]; then
-  packages+=(chromium nodejs npm)
+  packages+=(chromium)
+  # Node may come from elsewhere (a nodesource build bundles npm and conflicts with Debian's npm
+  # package): take Debian's only for what is not already on the PATH.
+  command -v node >/dev/null 2>&1 || packages+=(nodejs)
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
 fi
 
 missing=()
