@@ -166,7 +166,7 @@ BENCHMARK(BM_NavfnPlanHouse)->Unit(benchmark::kMillisecond);
 void BM_DwbControllerCycle(benchmark::State& state) {
   if (!std::filesystem::exists(houseMap())) return state.SkipWithError("no worlds/house.yaml");
   Stack s;
-  DwbController dwb(s.params.controller.controllers.at("FollowPath"), 0.05);
+  DwbController dwb(s.params.controller.controllers.at("FollowPath"));
   NavfnPlanner planner(s.params.planner.planners.at("GridBased"));
   const PlanResult plan = planner.makePlan(s.global->costmap(), s.pose, freePose(s.map, 0.8, 0.8));
   if (!plan.ok()) return state.SkipWithError("no plan");

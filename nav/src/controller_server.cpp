@@ -18,7 +18,7 @@ ControllerServer::ControllerServer(const ControllerParams& params, Bus& bus,
       lifecycle_(bus, "controller_server"),
       progress_(params.progress) {
   for (const auto& [id, p] : params.controllers) {
-    controllers_[id] = std::make_unique<DwbController>(p, 1.0 / params.controller_frequency);
+    controllers_[id] = std::make_unique<DwbController>(p);
   }
   for (const auto& [id, p] : params.goal_checkers) {
     goal_checkers_[id] = std::make_unique<SimpleGoalChecker>(p);

@@ -62,8 +62,7 @@ std::unique_ptr<TrajectoryCritic> makeCritic(const CriticParams& c, const DwbPar
 
 }  // namespace
 
-DwbController::DwbController(const DwbParams& params, double control_period_s)
-    : params_(params), period_s_(control_period_s) {
+DwbController::DwbController(const DwbParams& params) : params_(params) {
   for (const auto& c : params.critics) {
     if (auto critic = makeCritic(c, params)) critics_.push_back(std::move(critic));
   }
@@ -101,13 +100,18 @@ bool DwbController::isValidSpeed(double x, double y, double theta) const {
 }
 
 std::vector<Pose2D> DwbController::velocitySamples(const Pose2D& current) const {
+  // StandardTrajectoryGenerator::startNewIteration hands the iterator sim_time, not the control
+  // period, as the acceleration time: the window is what the robot can reach within the whole
+  // simulated horizon (dwb_plugins, Humble and later). With TurtleBot3 limits that is the whole
+  // velocity range.
+  const double acc_time = params_.sim_time;
   const auto xs = oneDSamples(current.x, params_.min_vel_x, params_.max_vel_x, params_.acc_lim_x,
-                              params_.decel_lim_x, period_s_, params_.vx_samples);
+                              params_.decel_lim_x, acc_time, params_.vx_samples);
   const auto ys = oneDSamples(current.y, params_.min_vel_y, params_.max_vel_y, params_.acc_lim_y,
-                              params_.decel_lim_y, period_s_, params_.vy_samples);
-  const auto ts = oneDSamples(current.theta, -params_.max_vel_theta, params_.max_vel_theta,
-                              params_.acc_lim_theta, params_.decel_lim_theta, period_s_,
-                              params_.vtheta_samples);
+                              params_.decel_lim_y, acc_time, params_.vy_samples);
+  const auto ts =
+      oneDSamples(current.theta, -params_.max_vel_theta, params_.max_vel_theta,
+                  params_.acc_lim_theta, params_.decel_lim_theta, acc_time, params_.vtheta_samples);
   std::vector<Pose2D> out;
   out.reserve(xs.size() * ys.size() * ts.size());
   for (double x : xs) {
@@ -151,7 +155,8 @@ Trajectory2D DwbController::generateTrajectory(const Pose2D& start, const Pose2D
     pose.theta += vel.theta * dt;
     traj.poses.push_back(pose);
   }
-  if (!params_.include_last_point && traj.poses.size() > 1) traj.poses.pop_back();
+  // Nav2 appends the final pose a second time when include_last_point is set.
+  if (params_.include_last_point) traj.poses.push_back(pose);
   return traj;
 }
 

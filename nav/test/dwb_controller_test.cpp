@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "dmsnav/nav/critics/base_obstacle_critic.hpp"
@@ -23,41 +24,53 @@ std::vector<Pose2D> straightPlan(double length, double y = 0.0) {
   return plan;
 }
 
-TEST(DwbController, SamplesTheDynamicWindowReachableInOnePeriod) {
-  DwbController dwb(defaultDwb(), 0.05);
+TEST(DwbController, WindowSpansWhatIsReachableWithinSimTime) {
+  // dwb_plugins' StandardTrajectoryGenerator::startNewIteration passes sim_time (1.7 s) to the
+  // velocity iterator as the acceleration time, so from rest the window is the whole range:
+  // vx in [0, 0.26] (2.5 m/s^2 * 1.7 s > 0.26), vtheta in [-1, 1] (3.2 rad/s^2 * 1.7 s > 1).
+  DwbController dwb(defaultDwb());
   const auto samples = dwb.velocitySamples({0.0, 0.0, 0.0});
-  // vx in [0, 0.125] (2.5 m/s^2 * 0.05 s), vtheta in [-0.16, 0.16], 20 x 20 plus the
-  // iterator's exact zero in theta, minus the (0, 0) sample that isValidSpeed rejects.
+  // 20 x 20 plus the iterator's exact zero in theta, minus the (0, 0) sample that
+  // isValidSpeed rejects.
   EXPECT_EQ(samples.size(), 20u * 21u - 1u);
+  double max_x = 0.0, max_theta = 0.0, min_theta = 0.0;
   for (const auto& s : samples) {
     EXPECT_GE(s.x, 0.0);
-    EXPECT_LE(s.x, 0.125 + 1e-9);
-    EXPECT_LE(std::fabs(s.theta), 0.16 + 1e-9);
     EXPECT_DOUBLE_EQ(s.y, 0.0);
+    max_x = std::max(max_x, s.x);
+    max_theta = std::max(max_theta, s.theta);
+    min_theta = std::min(min_theta, s.theta);
   }
+  EXPECT_NEAR(max_x, 0.26, 1e-9);
+  EXPECT_NEAR(max_theta, 1.0, 1e-9);
+  EXPECT_NEAR(min_theta, -1.0, 1e-9);
 }
 
-TEST(DwbController, WindowIsClampedToTheVelocityLimits) {
-  DwbController dwb(defaultDwb(), 0.05);
-  for (const auto& s : dwb.velocitySamples({0.26, 0.0, 1.0})) {
+TEST(DwbController, WindowIsLimitedByAccelerationOverSimTime) {
+  DwbParams p = defaultDwb();
+  p.acc_lim_theta = 0.1;  // reaches only 0.17 rad/s in 1.7 s
+  p.decel_lim_theta = -0.1;
+  DwbController dwb(p);
+  for (const auto& s : dwb.velocitySamples({0.26, 0.0, 0.5})) {
     EXPECT_LE(s.x, 0.26 + 1e-9);
-    EXPECT_LE(s.theta, 1.0 + 1e-9);
-    EXPECT_GE(s.theta, 1.0 - 0.16 - 1e-9);
+    EXPECT_LE(s.theta, 0.5 + 0.17 + 1e-9);
+    EXPECT_GE(s.theta, 0.5 - 0.17 - 1e-9);
   }
 }
 
 TEST(DwbController, TrajectoryIntegratesTheCommandOverSimTime) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   const Trajectory2D t = dwb.generateTrajectory({0, 0, 0}, {0.2, 0, 0}, {0.2, 0, 0});
   EXPECT_NEAR(t.poses.back().x, 0.2 * 1.7, 1e-9);
-  EXPECT_EQ(t.poses.size(), 1u + 7u);  // ceil(0.34 / 0.05) steps plus the start
+  // The start, ceil(0.34 / 0.05) steps, and the last pose again (include_last_point).
+  EXPECT_EQ(t.poses.size(), 1u + 7u + 1u);
   const Trajectory2D turn = dwb.generateTrajectory({0, 0, 0}, {0, 0, 0.5}, {0, 0, 0.5});
   EXPECT_NEAR(turn.poses.back().theta, 0.85, 1e-9);
-  EXPECT_EQ(turn.poses.size(), 1u + 34u);  // ceil(0.85 / 0.025)
+  EXPECT_EQ(turn.poses.size(), 1u + 34u + 1u);  // ceil(0.85 / 0.025)
 }
 
 TEST(DwbController, DrivesForwardAlongAStraightPlan) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   dwb.setPlan(straightPlan(3.0));
   const Costmap2D m = freeCostmap();
   const ControlResult r = dwb.computeVelocityCommands(m, {0, 0, 0}, {0.2, 0, 0}, {}, {});
@@ -67,7 +80,7 @@ TEST(DwbController, DrivesForwardAlongAStraightPlan) {
 }
 
 TEST(DwbController, TurnsTowardsAPlanOnItsLeft) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   std::vector<Pose2D> plan;
   for (double y = 0.0; y <= 2.0; y += 0.025) plan.push_back({0.0, y, 0.0});
   dwb.setPlan(plan);
@@ -77,7 +90,7 @@ TEST(DwbController, TurnsTowardsAPlanOnItsLeft) {
 }
 
 TEST(DwbController, NoLegalTrajectoryWhenBoxedIn) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   dwb.setPlan(straightPlan(3.0));
   Costmap2D m = freeCostmap();
   for (int y = 0; y < 60; ++y) {
@@ -92,14 +105,14 @@ TEST(DwbController, NoLegalTrajectoryWhenBoxedIn) {
 }
 
 TEST(DwbController, EmptyTransformedPlanIsAnError) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   dwb.setPlan(straightPlan(1.0, 10.0));  // far outside the local costmap
   const ControlResult r = dwb.computeVelocityCommands(freeCostmap(), {0, 0, 0}, {0, 0, 0}, {}, {});
   EXPECT_EQ(r.error, ControlError::kEmptyPlan);
 }
 
 TEST(DwbController, PlanIsPrunedBehindTheRobot) {
-  DwbController dwb(defaultDwb(), 0.05);
+  DwbController dwb(defaultDwb());
   std::vector<Pose2D> plan;
   for (double x = -3.0; x <= 3.0; x += 0.025) plan.push_back({x, 0.0, 0.0});
   dwb.setPlan(plan);
@@ -159,7 +172,19 @@ TEST(MapGridCritic, AlignCriticsSwitchOffNearTheGoal) {
   c.prepare({&m, {0.95, 0, 0}, {}, {1.0, 0, 0}, &plan});
   EXPECT_EQ(c.scale(), 0.0);
   c.prepare({&m, {0.0, 0, 0}, {}, {1.0, 0, 0}, &plan});
-  EXPECT_EQ(c.scale(), 32.0);
+  // MapGridCritic::getScale: scale * resolution / 2 (grid values count cells).
+  EXPECT_DOUBLE_EQ(c.scale(), 32.0 * 0.05 * 0.5);
+}
+
+TEST(MapGridCritic, ScaleIsHalfTheResolutionTimesTheConfiguredScale) {
+  // dwb_critics weigh every map-grid critic (PathDist, GoalDist, PathAlign, GoalAlign) by
+  // resolution * 0.5 * scale, so at 0.05 m cells RotateToGoal.scale 32 (radians) is 40 times
+  // heavier than PathAlign.scale 32 (cells): the robot can turn to the goal heading at the end.
+  const Costmap2D m = freeCostmap();
+  const auto plan = straightPlan(1.4);
+  MapGridCritic c(critic("PathDist", 32.0), MapGridCritic::Kind::kPathDist);
+  ASSERT_TRUE(c.prepare({&m, {}, {}, {1.4, 0, 0}, &plan}));
+  EXPECT_DOUBLE_EQ(c.scale(), 0.8);
 }
 
 TEST(RotateToGoalCritic, OnlyRotationsOnceStoppedInTheGoalWindow) {

@@ -97,6 +97,12 @@ void MapGridCritic::propagate(std::vector<Cell> seeds) {
   }
 }
 
+double MapGridCritic::scale() const {
+  if (zero_scale_) return 0.0;
+  const double resolution = costmap_ != nullptr ? costmap_->resolution() : 0.05;
+  return resolution * 0.5 * TrajectoryCritic::scale();
+}
+
 bool MapGridCritic::prepare(const CriticData& data) {
   costmap_ = data.costmap;
   zero_scale_ = false;

@@ -31,8 +31,8 @@ struct ControlResult {
 
 class DwbController {
  public:
-  /// `control_period_s`: 1 / controller_frequency (DWB's sim_period for the dynamic window).
-  DwbController(const DwbParams& params, double control_period_s);
+  /// The dynamic window spans what is reachable within sim_time (dwb_plugins' iterator).
+  explicit DwbController(const DwbParams& params);
   /// A new global plan (in the frame `plan_to_costmap` below maps from); resets every critic.
   void setPlan(const std::vector<Pose2D>& plan);
   /// One cycle. `pose` and the costmap are in the local frame; `plan_to_local` maps plan poses
@@ -56,7 +56,6 @@ class DwbController {
   bool transformPlan(const Costmap2D& costmap, const Pose2D& pose, const Pose2D& plan_to_local);
   bool isValidSpeed(double x, double y, double theta) const;
   DwbParams params_;
-  double period_s_;
   std::vector<Pose2D> plan_;
   std::vector<Pose2D> transformed_;
   std::vector<std::unique_ptr<TrajectoryCritic>> critics_;

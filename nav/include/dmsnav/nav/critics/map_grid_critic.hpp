@@ -22,7 +22,10 @@ class MapGridCritic : public TrajectoryCritic {
  public:
   enum class Kind { kPathDist, kGoalDist, kPathAlign, kGoalAlign };
   MapGridCritic(const CriticParams& params, Kind kind);
-  double scale() const override { return zero_scale_ ? 0.0 : TrajectoryCritic::scale(); }
+  /// dwb_critics::MapGridCritic::getScale: the configured scale times half the costmap
+  /// resolution (grid values count cells), 0 while PathAlign / GoalAlign are switched off near
+  /// the goal. With TurtleBot3's 0.05 m cells PathDist.scale 32 weighs 0.8 per cell.
+  double scale() const override;
   bool prepare(const CriticData& data) override;
   std::optional<double> score(const Trajectory2D& trajectory) override;
   /// The grid value at a cell (tests).
