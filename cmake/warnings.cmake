@@ -14,6 +14,11 @@ endif()
 add_compile_options(-ffp-contract=off)
 
 if(DMSNAV_SANITIZE)
+  # ASan's instrumentation makes GCC 12 report -Wmaybe-uninitialized inside libstdc++ (std::regex,
+  # std::function); those are false positives, and the release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(dmsnav_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
