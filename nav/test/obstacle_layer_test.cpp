@@ -56,12 +56,13 @@ TEST(ObstacleLayer, MarksReturnsWithinObstacleRange) {
   auto r = ranges(8, std::numeric_limits<float>::infinity());
   r[0] = 1.0F;  // +x
   r[2] = 2.0F;  // +y
-  r[4] = 2.7F;  // -x: beyond obstacle_max_range 2.5
+  r[1] = 2.7F;  // 45 deg: beyond obstacle_max_range 2.5, but still on the 5 x 5 m map
   f.bus.publish("/scan", makeScan(f.bus.now(), r));
   const Bounds b = f.layer->updateBounds({2.5, 2.5, 0.0}, {});
   EXPECT_EQ(f.costAt(3.5, 2.5), msg::kLethalObstacle);
   EXPECT_EQ(f.costNear(2.5, 4.5), msg::kLethalObstacle);
-  EXPECT_EQ(f.costAt(2.5 - 2.7, 2.5 + 0.0001), msg::kFreeSpace);
+  const double diagonal = 2.7 * std::sqrt(0.5);
+  EXPECT_EQ(f.costNear(2.5 + diagonal, 2.5 + diagonal), msg::kFreeSpace);
   EXPECT_TRUE(b.contains(Bounds{3.5, 2.5, 3.5, 2.5}));
 }
 
