@@ -19,14 +19,6 @@ void Costmap2D::resize(int size_x, int size_y, double resolution, Vec2 origin) {
                default_value_);
 }
 
-std::optional<Cell> Costmap2D::worldToMap(Vec2 world) const {
-  if (world.x < origin_.x || world.y < origin_.y) return std::nullopt;
-  const Cell c{static_cast<int>((world.x - origin_.x) / resolution_),
-               static_cast<int>((world.y - origin_.y) / resolution_)};
-  if (!inBounds(c)) return std::nullopt;
-  return c;
-}
-
 Cell Costmap2D::worldToMapNoBounds(Vec2 world) const {
   return {static_cast<int>(std::floor((world.x - origin_.x) / resolution_)),
           static_cast<int>(std::floor((world.y - origin_.y) / resolution_))};

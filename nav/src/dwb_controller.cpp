@@ -14,6 +14,22 @@ namespace {
 
 constexpr double kEpsilon = 1e-5;
 
+/// cos and sin of a small angle (|x| <= 0.25 rad) by their Taylor series to x^12 / x^13: the
+/// truncation error is below 1e-16, and it is much cheaper than the library call made for every
+/// step of every sampled trajectory while the velocity ramps.
+void smallSinCos(double x, double& c, double& s) {
+  const double x2 = x * x;
+  c = 1.0 + x2 * (-1.0 / 2 +
+                  x2 * (1.0 / 24 +
+                        x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
+                                                 x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+  s = x * (1.0 +
+           x2 * (-1.0 / 6 +
+                 x2 * (1.0 / 120 +
+                       x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800 +
+                                                                      x2 * (1.0 / 6227020800)))))));
+}
+
 /// dwb_plugins projectVelocity: towards `target` at the acceleration / deceleration limit.
 double projectVelocity(double v0, double accel, double decel, double dt, double target) {
   if (v0 < target) return std::min(target, v0 + accel * dt);
@@ -127,7 +143,16 @@ std::vector<Pose2D> DwbController::velocitySamples(const Pose2D& current) const 
 Trajectory2D DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
                                                const Pose2D& cmd) const {
   Trajectory2D traj;
+  generateTrajectory(start, start_vel, cmd, traj, nullptr);
+  return traj;
+}
+
+void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
+                                       const Pose2D& cmd, Trajectory2D& traj,
+                                       const Costmap2D* costmap) const {
   traj.velocity = cmd;
+  traj.poses.clear();
+  traj.cells.clear();
   int steps = 0;
   if (params_.discretize_by_time) {
     steps = static_cast<int>(std::ceil(params_.sim_time / params_.time_granularity));
@@ -139,25 +164,45 @@ Trajectory2D DwbController::generateTrajectory(const Pose2D& start, const Pose2D
   }
   steps = std::max(steps, 1);
   const double dt = params_.sim_time / steps;
-  traj.poses.reserve(static_cast<std::size_t>(steps) + 1);
-  traj.poses.push_back(start);
+  auto push = [&](const Pose2D& p) {
+    traj.poses.push_back(p);
+    if (costmap != nullptr) traj.cells.push_back(costmap->worldToIndex(p.position()));
+  };
+  push(start);
   Pose2D pose = start;
   Pose2D vel = start_vel;
+  double c = std::cos(pose.theta);
+  double s = std::sin(pose.theta);
+  // Once the velocity has reached the command, every step turns by the same angle: the heading's
+  // cosine and sine then advance by one fixed rotation instead of two library calls per step.
+  double step_turn = 0.0;
+  double turn_c = 1.0;
+  double turn_s = 0.0;
   for (int i = 0; i < steps; ++i) {
     vel.x = projectVelocity(vel.x, params_.acc_lim_x, params_.decel_lim_x, dt, cmd.x);
     vel.y = projectVelocity(vel.y, params_.acc_lim_y, params_.decel_lim_y, dt, cmd.y);
     vel.theta =
         projectVelocity(vel.theta, params_.acc_lim_theta, params_.decel_lim_theta, dt, cmd.theta);
-    const double c = std::cos(pose.theta);
-    const double s = std::sin(pose.theta);
     pose.x += (vel.x * c - vel.y * s) * dt;
     pose.y += (vel.x * s + vel.y * c) * dt;
-    pose.theta += vel.theta * dt;
-    traj.poses.push_back(pose);
+    const double turn = vel.theta * dt;
+    pose.theta += turn;
+    if (turn != step_turn) {
+      step_turn = turn;
+      if (std::fabs(turn) <= 0.25) {
+        smallSinCos(turn, turn_c, turn_s);
+      } else {
+        turn_c = std::cos(turn);
+        turn_s = std::sin(turn);
+      }
+    }
+    const double next_c = c * turn_c - s * turn_s;
+    s = s * turn_c + c * turn_s;
+    c = next_c;
+    push(pose);
   }
   // Nav2 appends the final pose a second time when include_last_point is set.
-  if (params_.include_last_point) traj.poses.push_back(pose);
-  return traj;
+  if (params_.include_last_point) push(pose);
 }
 
 bool DwbController::transformPlan(const Costmap2D& costmap, const Pose2D& pose,
@@ -171,12 +216,12 @@ bool DwbController::transformPlan(const Costmap2D& costmap, const Pose2D& pose,
   const double start_threshold =
       params_.prune_plan ? std::min(dist_threshold, params_.prune_distance) : dist_threshold;
   const double end_threshold = std::min(dist_threshold, params_.forward_prune_distance);
-  // first_after_integrated_distance(forward_prune_distance)
+  // first_after_integrated_distance(prune_distance)
   std::size_t prune_point = plan_.size();
   double integrated = 0.0;
   for (std::size_t i = 1; i < plan_.size(); ++i) {
     integrated += distance(plan_[i - 1].position(), plan_[i].position());
-    if (integrated > params_.forward_prune_distance) {
+    if (integrated > params_.prune_distance) {
       prune_point = i;
       break;
     }
@@ -212,8 +257,9 @@ ControlResult DwbController::computeVelocityCommands(const Costmap2D& costmap, c
   const CriticData data{&costmap, pose, velocity, goal, &transformed_, now, ++cycle_};
   for (auto& c : critics_) c->prepare(data);
   double best_score = -1.0;
+  Trajectory2D traj;
   for (const Pose2D& twist : velocitySamples(velocity)) {
-    Trajectory2D traj = generateTrajectory(pose, velocity, twist);
+    generateTrajectory(pose, velocity, twist, traj, &costmap);
     double total = 0.0;
     bool legal = true;
     for (auto& c : critics_) {
@@ -236,7 +282,7 @@ ControlResult DwbController::computeVelocityCommands(const Costmap2D& costmap, c
     ++result.legal;
     if (best_score < 0 || total < best_score) {
       best_score = total;
-      result.best = std::move(traj);
+      std::swap(result.best, traj);  // the old best's storage is reused for the next sample
     }
   }
   if (best_score < 0) {

@@ -89,13 +89,36 @@ TEST(DwbController, TurnsTowardsAPlanOnItsLeft) {
   EXPECT_GT(r.cmd_vel->theta, 0.0);
 }
 
-TEST(DwbController, NoLegalTrajectoryWhenBoxedIn) {
+TEST(DwbController, BoxedInOnlyTrajectoriesInsideTheBoxAreLegal) {
+  // Every trajectory leaving the 3 x 3 free box hits an obstacle (BaseObstacle); the map-grid
+  // critics do not mind walls (Humble), so turns in place and creeping within the box stay legal.
   DwbController dwb(defaultDwb());
   dwb.setPlan(straightPlan(3.0));
   Costmap2D m = freeCostmap();
   for (int y = 0; y < 60; ++y) {
     for (int x = 0; x < 60; ++x) {
       if (std::abs(x - 30) > 1 || std::abs(y - 30) > 1) m.setCost(x, y, msg::kLethalObstacle);
+    }
+  }
+  const ControlResult r = dwb.computeVelocityCommands(m, {0, 0, 0}, {0.0, 0, 0}, {}, {});
+  ASSERT_TRUE(r.cmd_vel);
+  EXPECT_GE(r.legal, 19);  // at least the 20 rotation samples without the zero twist
+  EXPECT_GT(r.illegal, 300);
+  for (const Pose2D& p : r.best.poses) {
+    const Cell c = *m.worldToMap(p.position());
+    EXPECT_LE(std::abs(c.x - 30), 1);
+    EXPECT_LE(std::abs(c.y - 30), 1);
+  }
+}
+
+TEST(DwbController, NoLegalTrajectoryFromInsideAnObstacle) {
+  // The start pose is part of every trajectory, so BaseObstacle rejects them all.
+  DwbController dwb(defaultDwb());
+  dwb.setPlan(straightPlan(3.0));
+  Costmap2D m = freeCostmap();
+  for (int y = 0; y < 60; ++y) {
+    for (int x = 0; x < 60; ++x) {
+      if (std::abs(x - 30) <= 1 && std::abs(y - 30) <= 1) m.setCost(x, y, msg::kLethalObstacle);
     }
   }
   const ControlResult r = dwb.computeVelocityCommands(m, {0, 0, 0}, {0.2, 0, 0}, {}, {});
@@ -161,6 +184,36 @@ TEST(MapGridCritic, GoalDistSeedsTheLastPlanPoseOnTheCostmap) {
   const Cell edge = *m.worldToMap({1.49, 0.0});
   EXPECT_EQ(c.valueAt(edge), 0.0);
   EXPECT_EQ(c.valueAt(*m.worldToMap({0.0, 0.0})), 29.0);
+}
+
+TEST(MapGridCritic, DistancesRunStraightThroughWalls) {
+  // Humble's MapGridQueue::validCellToQueue accepts every cell: the grid is the Manhattan
+  // distance to the target as if there were no obstacles (obstacles are BaseObstacle's job).
+  Costmap2D m = freeCostmap();
+  for (int y = 0; y < 60; ++y) m.setCost(40, y, msg::kLethalObstacle);  // a wall at x = 0.5 m
+  const auto plan = straightPlan(1.4);                                  // crosses the wall
+  MapGridCritic c(critic("GoalDist"), MapGridCritic::Kind::kGoalDist);
+  ASSERT_TRUE(c.prepare({&m, {}, {}, {1.4, 0, 0}, &plan}));
+  const Cell goal = *m.worldToMap({1.4, 0.0});
+  const Cell here = *m.worldToMap({0.0, 0.0});
+  EXPECT_EQ(c.valueAt(here), std::abs(goal.x - here.x));
+  EXPECT_EQ(c.valueAt({40, 30}), std::abs(goal.x - 40));  // the wall cell has a distance too
+  Trajectory2D through{{}, {{0, 0, 0}, {0.5, 0.0, 0}, {1.0, 0.0, 0}}};
+  EXPECT_TRUE(c.score(through));  // legal for GoalDist; BaseObstacle would reject it
+}
+
+TEST(MapGridCritic, GoalAlignMovesOnlyTheLastPoseTowardsTheGoal) {
+  // GoalAlignCritic::prepare shifts the plan's last pose forward_point_distance along the
+  // direction from the robot to the goal and scores the point ahead of the trajectory's end.
+  const Costmap2D m = freeCostmap();
+  const std::vector<Pose2D> plan{{0.0, 0.0, 0.0}, {0.5, 0.0, 1.5}};  // last yaw points sideways
+  CriticParams p = critic("GoalAlign", 24.0);
+  p.values["forward_point_distance"] = 0.5;
+  MapGridCritic c(p, MapGridCritic::Kind::kGoalAlign);
+  ASSERT_TRUE(c.prepare({&m, {0.0, 0.0, 0.0}, {}, {0.5, 0.0, 1.5}, &plan}));
+  EXPECT_EQ(c.valueAt(*m.worldToMap({1.0, 0.0})), 0.0);        // 0.5 m on along x, not along yaw
+  Trajectory2D ahead{{}, {{0.0, 0.0, 0.0}, {0.5, 0.0, 0.0}}};  // its forward point is the target
+  EXPECT_EQ(c.score(ahead).value(), 0.0);
 }
 
 TEST(MapGridCritic, AlignCriticsSwitchOffNearTheGoal) {

@@ -8,7 +8,8 @@ OdomSensor::OdomSensor(SimState& state)
     : state_(state),
       period_(Duration::fromHz(state.config.odom.rate_hz)),
       noise_(deriveSeed(state.config.seed, kSensorStream, 2), state.normal_table),
-      last_truth_(state.truth.pose) {
+      last_truth_(state.truth.pose),
+      odom_(state.config.odom.origin == OdomOrigin::kWorld ? state.truth.pose : Pose2D{}) {
   yaw_bias_ = noise_.rng().normal(0.0, state.config.odom.yaw_bias_sigma);
   msg_.header.frame_id = "odom";
   msg_.child_frame_id = "base_footprint";

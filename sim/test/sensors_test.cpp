@@ -11,7 +11,9 @@ namespace {
 using testing::ConstantDriver;
 using testing::Harness;
 
-TEST(OdomSensor, StartsAtTheIdentityAndDriftsFromTruth) {
+TEST(OdomSensor, StartsAtTheTrueStartPoseAndDriftsFromTruth) {
+  // OdomOrigin::kWorld (default): the odom frame is the world frame at the start, like the
+  // world-referenced odometry of Gazebo's diff-drive plugin in the TurtleBot3 simulation.
   Harness h(testing::dynamicWorld());
   auto odom = h.bus.subscription<msg::Odometry>("/odom", 1000);
   h.run(0.0);
@@ -19,15 +21,13 @@ TEST(OdomSensor, StartsAtTheIdentityAndDriftsFromTruth) {
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0].header.frame_id, "odom");
   EXPECT_EQ(first[0].child_frame_id, "base_footprint");
-  EXPECT_EQ(msg::toPose2D(first[0].pose.pose), Pose2D{});
+  EXPECT_EQ(msg::toPose2D(first[0].pose.pose), testing::dynamicWorld().robot.start);
   ConstantDriver drive(h.bus, 0.2, 0.3);
   h.executor.add(drive, -200);
   h.run(20.0);
   const auto all = odom.take();
-  EXPECT_EQ(all.size(), 600u);  // 30 Hz
-  // Truth relative to the start pose is what perfect odometry would read.
-  const Pose2D start = testing::dynamicWorld().robot.start;
-  const Pose2D truth = start.inverse().compose(h.sim->truth().pose);
+  EXPECT_EQ(all.size(), 600u);               // 30 Hz
+  const Pose2D truth = h.sim->truth().pose;  // what perfect odometry would read
   const Pose2D measured = msg::toPose2D(all.back().pose.pose);
   const double error = distance(truth.position(), measured.position());
   EXPECT_GT(error, 1e-3) << "odometry must not be ground truth";
@@ -42,7 +42,24 @@ TEST(OdomSensor, StandsStillWithoutDrift) {
   h.run(30.0);
   const auto* odom = h.bus.latest<msg::Odometry>("/odom");
   ASSERT_NE(odom, nullptr);
-  EXPECT_EQ(msg::toPose2D(odom->pose.pose), Pose2D{});
+  EXPECT_EQ(msg::toPose2D(odom->pose.pose), testing::dynamicWorld().robot.start);
+}
+
+TEST(OdomSensor, StartOriginPutsTheOdomFrameAtTheStartPose) {
+  WorldConfig c = testing::dynamicWorld();
+  c.robot.start = {1.0, 2.5, 0.7};
+  c.odom.origin = OdomOrigin::kStart;
+  Harness h(c);
+  ConstantDriver drive(h.bus, 0.2, 0.0);
+  h.executor.add(drive, -200);
+  auto odom = h.bus.subscription<msg::Odometry>("/odom", 1000);
+  h.run(0.0);
+  EXPECT_EQ(msg::toPose2D(odom.take().at(0).pose.pose), Pose2D{});
+  h.run(5.0);
+  // Driving straight ahead reads as motion along the odom frame's x axis.
+  const Pose2D last = msg::toPose2D(odom.take().back().pose.pose);
+  EXPECT_GT(last.x, 0.8);
+  EXPECT_LT(std::abs(last.y), 0.1);
 }
 
 TEST(ImuSensor, ReportsGravityYawAndTurnRateWithNoise) {

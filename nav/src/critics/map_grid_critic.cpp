@@ -11,31 +11,35 @@ Pose2D forwardPose(const Pose2D& p, double d) {
   return {p.x + d * std::cos(p.theta), p.y + d * std::sin(p.theta), p.theta};
 }
 
-bool isObstacleCost(uint8_t c) {
-  return c == msg::kLethalObstacle || c == msg::kInscribedInflatedObstacle ||
-         c == msg::kNoInformation;
-}
-
 }  // namespace
 
 std::vector<Pose2D> adjustPlanResolution(const std::vector<Pose2D>& plan, double resolution) {
   std::vector<Pose2D> out;
   if (plan.empty()) return out;
-  out.push_back(plan.front());
-  const double min_sq = resolution * resolution;
+  Pose2D last = plan.front();
+  out.push_back(last);
+  // "we can take holes in the plan smaller than 2 grid cells"
+  const double min_sq = resolution * resolution * 4.0;
   for (std::size_t i = 1; i < plan.size(); ++i) {
-    const Pose2D& a = out.back();
-    const Pose2D& b = plan[i];
-    const double sq = (b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y);
+    const Pose2D& loop = plan[i];
+    const double sq = (loop.x - last.x) * (loop.x - last.x) + (loop.y - last.y) * (loop.y - last.y);
     if (sq > min_sq) {
-      const int steps = static_cast<int>(std::ceil(std::sqrt(sq) / resolution));
-      const Pose2D start = a;
-      for (int k = 1; k < steps; ++k) {
-        const double t = static_cast<double>(k) / steps;
-        out.push_back({start.x + (b.x - start.x) * t, start.y + (b.y - start.y) * t, start.theta});
+      const double diff = std::sqrt(sq) - std::sqrt(min_sq);
+      const int steps = static_cast<int>(diff / resolution) - 1;
+      if (steps > 1) {
+        const double n = static_cast<double>(steps);
+        const double dx = (loop.x - last.x) / n;
+        const double dy = (loop.y - last.y) / n;
+        const double dt = (loop.theta - last.theta) / n;
+        for (int j = 1; j < steps; ++j) {
+          out.push_back({last.x + j * dx, last.y + j * dy, last.theta + j * dt});
+        }
       }
     }
-    out.push_back(b);
+    out.push_back(loop);
+    // Nav2 carries only x and y forward; `last.theta` stays the first pose's.
+    last.x = loop.x;
+    last.y = loop.y;
   }
   return out;
 }
@@ -47,53 +51,37 @@ MapGridCritic::MapGridCritic(const CriticParams& params, Kind kind)
   if (auto it = params.values.find("forward_point_distance"); it != params.values.end()) {
     forward_point_distance_ = it->second;
   }
+  // PathDist and GoalDist keep MapGridCritic's stop_on_failure; the align critics clear it.
+  stop_on_failure_ = kind == Kind::kPathDist || kind == Kind::kGoalDist;
 }
 
 void MapGridCritic::resetGrid() {
   const std::size_t n = static_cast<std::size_t>(costmap_->sizeX()) * costmap_->sizeY();
-  obstacle_score_ = static_cast<double>(n);
-  unreachable_score_ = obstacle_score_ + 1.0;
+  unreachable_score_ = static_cast<double>(n) + 1.0;  // obstacle_score_ = n is never assigned
   values_.assign(n, unreachable_score_);
+  seen_.assign(n, 0);
+  const std::size_t bins = static_cast<std::size_t>(costmap_->sizeX() + costmap_->sizeY()) + 1;
+  if (bins_.size() < bins) bins_.resize(bins);
+  for (auto& b : bins_) b.clear();
+  lowest_bin_ = bins_.size();
+  queued_ = 0;
 }
 
-void MapGridCritic::propagate(std::vector<Cell> seeds) {
-  // costmap_queue order: cells by their Euclidean distance to the seed they came from, kept in
-  // buckets by squared cell distance (exact, and linear time).
+void MapGridCritic::propagate() {
+  // propagateManhattanDistances over CostmapQueue::getNextCell: MapBasedQueue hands out the
+  // back of the lowest non-empty bin; the neighbours are queued in the order x-1, y-1, x+1, y+1.
   const int sx = costmap_->sizeX();
   const int sy = costmap_->sizeY();
-  const std::size_t max_sq = static_cast<std::size_t>(sx) * sx + static_cast<std::size_t>(sy) * sy;
-  if (bins_.size() < max_sq + 1) bins_.resize(max_sq + 1);
-  seen_.assign(values_.size(), 0);
-  for (const auto& s : seeds) bins_[0].push_back({s.x, s.y, s.x, s.y});
-  std::size_t pending = seeds.size();
-  for (std::size_t level = 0; level <= max_sq && pending > 0; ++level) {
-    auto& bin = bins_[level];
-    pending -= bin.size();
-    for (std::size_t k = 0; k < bin.size(); ++k) {
-      const QueuedCell it = bin[k];
-      const std::size_t idx = costmap_->index(it.x, it.y);
-      if (seen_[idx]) continue;
-      seen_[idx] = 1;
-      if (isObstacleCost(costmap_->cost(it.x, it.y))) {
-        values_[idx] = obstacle_score_;  // MapGridQueue::validCellToQueue marks obstacles
-        continue;
-      }
-      // propagateManhattanDistances: queued by Euclidean distance, valued by Manhattan distance.
-      values_[idx] = std::abs(it.x - it.sx) + std::abs(it.y - it.sy);
-      const int nbs[4][2] = {
-          {it.x - 1, it.y}, {it.x + 1, it.y}, {it.x, it.y - 1}, {it.x, it.y + 1}};
-      for (const auto& nb : nbs) {
-        if (nb[0] < 0 || nb[1] < 0 || nb[0] >= sx || nb[1] >= sy) continue;
-        if (seen_[costmap_->index(nb[0], nb[1])]) continue;
-        const int dx = nb[0] - it.sx;
-        const int dy = nb[1] - it.sy;
-        // Never into a bucket already passed (a cell behind an obstacle can be nearer).
-        const std::size_t target = std::max(level, static_cast<std::size_t>(dx * dx + dy * dy));
-        bins_[target].push_back({nb[0], nb[1], it.sx, it.sy});
-        ++pending;
-      }
-    }
-    bin.clear();
+  while (queued_ > 0) {
+    while (bins_[lowest_bin_].empty()) ++lowest_bin_;
+    const QueuedCell it = bins_[lowest_bin_].back();
+    bins_[lowest_bin_].pop_back();
+    --queued_;
+    if (it.x > 0) enqueue(it.x - 1, it.y, it.sx, it.sy);
+    if (it.y > 0) enqueue(it.x, it.y - 1, it.sx, it.sy);
+    if (it.x < sx - 1) enqueue(it.x + 1, it.y, it.sx, it.sy);
+    if (it.y < sy - 1) enqueue(it.x, it.y + 1, it.sx, it.sy);
+    values_[costmap_->index(it.x, it.y)] = std::abs(it.sx - it.x) + std::abs(it.sy - it.y);
   }
 }
 
@@ -108,7 +96,7 @@ bool MapGridCritic::prepare(const CriticData& data) {
   zero_scale_ = false;
   grid_ = &values_;
   grid_ready_ = false;
-  if (kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign) {
+  if (kind_ == Kind::kPathAlign) {
     const double dx = data.pose.x - data.goal.x;
     const double dy = data.pose.y - data.goal.y;
     if (dx * dx + dy * dy <= forward_point_distance_ * forward_point_distance_) {
@@ -121,44 +109,47 @@ bool MapGridCritic::prepare(const CriticData& data) {
   if (share_from_ != nullptr && share_from_->grid_ready_ &&
       share_from_->prepared_cycle_ == data.cycle) {
     grid_ = share_from_->grid_;
-    obstacle_score_ = share_from_->obstacle_score_;
     unreachable_score_ = share_from_->unreachable_score_;
     grid_ready_ = true;
     return true;
   }
   resetGrid();
   std::vector<Pose2D> plan = *data.plan;
-  if (kind_ == Kind::kGoalAlign) {
-    for (auto& p : plan) p = forwardPose(p, forward_point_distance_);
+  if (kind_ == Kind::kGoalAlign && !plan.empty()) {
+    // GoalAlignCritic::prepare: only the last pose moves, towards the goal as seen from the robot.
+    const double angle_to_goal = std::atan2(data.goal.y - data.pose.y, data.goal.x - data.pose.x);
+    plan.back().x += forward_point_distance_ * std::cos(angle_to_goal);
+    plan.back().y += forward_point_distance_ * std::sin(angle_to_goal);
   }
   const std::vector<Pose2D> adjusted = adjustPlanResolution(plan, costmap_->resolution());
-  std::vector<Cell> seeds;
-  bool started = false;
-  if (kind_ == Kind::kPathDist || kind_ == Kind::kPathAlign) {
-    for (const auto& p : adjusted) {
-      const auto c = costmap_->worldToMap(p.position());
-      if (c && costmap_->cost(c->x, c->y) != msg::kNoInformation) {
-        seeds.push_back(*c);
-        started = true;
-      } else if (started) {
-        break;
+  const bool whole_path = kind_ == Kind::kPathDist || kind_ == Kind::kPathAlign;
+  std::optional<Cell> last;
+  for (const auto& p : adjusted) {
+    const auto c = costmap_->worldToMap(p.position());
+    if (c && costmap_->cost(c->x, c->y) != msg::kNoInformation) {
+      if (whole_path) {
+        values_[costmap_->index(c->x, c->y)] = 0.0;
+        enqueue(c->x, c->y, c->x, c->y);
       }
+      last = c;
+    } else if (last) {
+      break;
     }
-  } else {
-    std::optional<Cell> last;
-    for (const auto& p : adjusted) {
-      const auto c = costmap_->worldToMap(p.position());
-      if (c) {
-        last = c;
-        started = true;
-      } else if (started) {
-        break;
-      }
-    }
-    if (last) seeds.push_back(*last);
   }
-  if (!started) return false;
-  propagate(std::move(seeds));
+  if (!last) return false;  // "None of the points of the global plan were in the local costmap"
+  if (whole_path) {
+    propagate();
+  } else {
+    // One source and no obstacles in the queue: the spread gives every cell its Manhattan
+    // distance to the local goal, so it is written directly.
+    const int sx = costmap_->sizeX();
+    const int sy = costmap_->sizeY();
+    std::size_t i = 0;
+    for (int y = 0; y < sy; ++y) {
+      const int dy = std::abs(y - last->y);
+      for (int x = 0; x < sx; ++x) values_[i++] = std::abs(x - last->x) + dy;
+    }
+  }
   grid_ready_ = true;
   return true;
 }
@@ -175,17 +166,26 @@ std::optional<double> MapGridCritic::scorePose(const Pose2D& pose) const {
 }
 
 std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {
+  if (trajectory.poses.empty()) return aggregation_ == Aggregation::kProduct ? 1.0 : 0.0;
   double total = aggregation_ == Aggregation::kProduct ? 1.0 : 0.0;
-  for (const auto& pose : trajectory.poses) {
-    const auto v = scorePose(pose);
+  std::size_t start = 0;
+  if (aggregation_ == Aggregation::kLast && !stop_on_failure_) start = trajectory.poses.size() - 1;
+  const bool forward = kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign;
+  for (std::size_t i = start; i < trajectory.poses.size(); ++i) {
+    std::optional<double> v;
+    if (forward) {
+      v = scorePose(trajectory.poses[i]);
+    } else if (const long cell = trajectoryCell(trajectory, i, *costmap_); cell >= 0) {
+      v = (*grid_)[static_cast<std::size_t>(cell)];
+    }
     if (!v) return std::nullopt;
-    // stop_on_failure (default true): obstacles and unreachable cells are illegal.
-    if (*v == obstacle_score_ || *v == unreachable_score_) return std::nullopt;
+    // "Trajectory Hits Unreachable Area." (no obstacle cell exists: nothing marks one)
+    if (stop_on_failure_ && *v == unreachable_score_) return std::nullopt;
     if (aggregation_ == Aggregation::kLast) {
       total = *v;
     } else if (aggregation_ == Aggregation::kSum) {
       total += *v;
-    } else if (*v > 0) {
+    } else if (total > 0) {
       total *= *v;
     }
   }

@@ -46,7 +46,18 @@ class Costmap2D {
   const std::vector<uint8_t>& data() const { return data_; }
 
   /// The cell containing `world`, or nothing when it is off the grid.
-  std::optional<Cell> worldToMap(Vec2 world) const;
+  std::optional<Cell> worldToMap(Vec2 world) const {
+    if (world.x < origin_.x || world.y < origin_.y) return std::nullopt;
+    const Cell c{static_cast<int>((world.x - origin_.x) / resolution_),
+                 static_cast<int>((world.y - origin_.y) / resolution_)};
+    if (!inBounds(c)) return std::nullopt;
+    return c;
+  }
+  /// index(worldToMap(world)), or -1 off the grid (the DWB critics' per-pose lookup).
+  long worldToIndex(Vec2 world) const {
+    const auto c = worldToMap(world);
+    return c ? static_cast<long>(index(c->x, c->y)) : -1;
+  }
   /// The cell containing `world`, possibly outside the grid.
   Cell worldToMapNoBounds(Vec2 world) const;
   /// The cell containing `world`, clamped onto the grid (Nav2's worldToMapEnforceBounds).

@@ -43,8 +43,16 @@ struct ImuConfig {
   double accel_sigma{0.02};         ///< m/s^2
 };
 
+/// Where the odom frame is. kWorld: odometry starts at the robot's true start pose, so the odom
+/// frame coincides with the world (map) frame until drift separates them; this is what Gazebo's
+/// gazebo_ros_diff_drive reports for the TurtleBot3 simulation the thesis ran (its default
+/// odometry_source is the world). kStart: odometry starts at the identity, the odom frame is the
+/// start pose, as on a real robot after power-up.
+enum class OdomOrigin { kWorld, kStart };
+
 struct OdomConfig {
   double rate_hz{30.0};
+  OdomOrigin origin{OdomOrigin::kWorld};
   /// Multiplicative wheel-slip noise per step (fraction of the travelled distance / angle).
   double slip_linear_sigma{0.02};
   double slip_angular_sigma{0.03};

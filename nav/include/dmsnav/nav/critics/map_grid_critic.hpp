@@ -1,16 +1,21 @@
 #pragma once
-/// dwb_critics::MapGridCritic and its four children. A grid over the local costmap holds, for
-/// every cell, the distance in cells to the nearest target cell, spread by brushfire order
-/// around obstacles (lethal, inscribed and unknown cells are obstacles; cells never reached are
-/// unreachable). Scoring looks poses up in it; with stop_on_failure (DWB's default) any pose on
-/// an obstacle or unreachable cell makes the trajectory illegal; aggregation "last" scores the
-/// last pose.
-///   PathDist:  targets are the plan's cells (plan interpolated to the costmap resolution).
-///   GoalDist:  the target is the last plan pose inside the costmap (the local goal).
-///   PathAlign: PathDist scored at a point forward_point_distance ahead of each pose; off
+/// dwb_critics::MapGridCritic and its four children (Humble). A grid over the local costmap
+/// holds, for every cell, the Manhattan distance in cells to the target cell it was reached from.
+/// The spread is costmap_queue::CostmapQueue with manhattan = true: cells are visited in order of
+/// Manhattan distance to their source, last-in first-out within one distance, and a cell is
+/// claimed when first queued. Humble's MapGridQueue::validCellToQueue accepts every cell, so the
+/// spread runs straight through obstacles: the grid is a pure distance field and obstacles are
+/// BaseObstacle's business. A cell is unreachable only when the critic had no target.
+/// PathDist and GoalDist have stop_on_failure: every pose is looked up, one off the grid or on an
+/// unreachable cell makes the trajectory illegal. PathAlign and GoalAlign do not: with
+/// aggregation "last" only the last pose is looked up.
+///   PathDist:  targets are the plan's cells (nav_2d_utils::adjustPlanResolution) from the first
+///              one on the costmap and not unknown to the first one that is not.
+///   GoalDist:  the target is the last of those cells (the local goal).
+///   PathAlign: PathDist scored at a point forward_point_distance ahead of the pose; off
 ///              (scale 0) within forward_point_distance of the goal.
-///   GoalAlign: GoalDist with every plan pose projected forward_point_distance along its yaw,
-///              scored at the forward point; off near the goal like PathAlign.
+///   GoalAlign: GoalDist with the plan's last pose moved forward_point_distance along the
+///              direction from the robot to the goal, scored at the forward point.
 
 #include <vector>
 
@@ -30,7 +35,6 @@ class MapGridCritic : public TrajectoryCritic {
   std::optional<double> score(const Trajectory2D& trajectory) override;
   /// The grid value at a cell (tests).
   double valueAt(Cell cell) const;
-  double obstacleScore() const { return obstacle_score_; }
   /// PathDist and PathAlign seed the same cells, so one may reuse the other's grid when that one
   /// was prepared in the same cycle (an optimisation; the grid is identical).
   void shareGridWith(const MapGridCritic* other) { share_from_ = other; }
@@ -38,13 +42,26 @@ class MapGridCritic : public TrajectoryCritic {
 
  private:
   void resetGrid();
-  void propagate(std::vector<Cell> seeds);
+  void propagate();
+  void enqueue(int x, int y, int sx, int sy) {
+    // CostmapQueue::enqueueCell: claimed when first queued, priority = Manhattan distance to
+    // the source (validCellToQueue accepts every cell in Humble).
+    const std::size_t idx = costmap_->index(x, y);
+    if (seen_[idx]) return;
+    seen_[idx] = 1;
+    const auto d =
+        static_cast<std::size_t>((x > sx ? x - sx : sx - x) + (y > sy ? y - sy : sy - y));
+    bins_[d].push_back({x, y, sx, sy});
+    if (d < lowest_bin_) lowest_bin_ = d;
+    ++queued_;
+  }
   std::optional<double> scorePose(const Pose2D& pose) const;
   enum class Aggregation { kLast, kSum, kProduct };
   Kind kind_;
   Aggregation aggregation_{Aggregation::kLast};
   double forward_point_distance_{0.325};
   bool zero_scale_{false};
+  bool stop_on_failure_{true};
   const Costmap2D* costmap_{nullptr};
   std::vector<double> values_;
   const std::vector<double>* grid_{&values_};  ///< values_ or the shared critic's
@@ -57,14 +74,15 @@ class MapGridCritic : public TrajectoryCritic {
     int sx{0};
     int sy{0};
   };
-  std::vector<std::vector<QueuedCell>> bins_;  ///< reused bucket queue
+  std::vector<std::vector<QueuedCell>> bins_;  ///< bucket queue by Manhattan distance (reused)
+  std::size_t lowest_bin_{0};
+  std::size_t queued_{0};
   std::vector<uint8_t> seen_;
-  double obstacle_score_{0.0};
   double unreachable_score_{0.0};
 };
 
-/// nav_2d_utils::adjustPlanResolution: inserts points so that no two are farther apart than
-/// `resolution`.
+/// nav_2d_utils::adjustPlanResolution (Humble), quirks included: gaps up to two cells are kept;
+/// a longer gap of length d gets int((d - 2 resolution) / resolution) - 2 evenly spaced points.
 std::vector<Pose2D> adjustPlanResolution(const std::vector<Pose2D>& plan, double resolution);
 
 }  // namespace dmsnav::nav

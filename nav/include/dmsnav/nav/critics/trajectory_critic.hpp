@@ -19,7 +19,16 @@ namespace dmsnav::nav {
 struct Trajectory2D {
   Pose2D velocity{};
   std::vector<Pose2D> poses{};
+  /// Costmap index of each pose (-1 off the grid), filled once by the controller so critics
+  /// looking up the same poses do not repeat the conversion; empty = critics convert themselves.
+  std::vector<long> cells{};
 };
+
+/// The costmap index of pose `i` of `t` (-1 off the grid), from the cache when it is filled.
+inline long trajectoryCell(const Trajectory2D& t, std::size_t i, const Costmap2D& costmap) {
+  return t.cells.size() == t.poses.size() ? t.cells[i]
+                                          : costmap.worldToIndex(t.poses[i].position());
+}
 
 /// What every critic sees when a cycle starts.
 struct CriticData {
