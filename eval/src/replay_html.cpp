@@ -69,11 +69,15 @@ std::vector<const ReplayFrame*> keptFrames(const ReplayData& replay, double min_
 }
 
 Json gridInfo(const msg::MapMetaData& info) {
-  return Json{{"w", info.width},
-              {"h", info.height},
-              {"res", info.resolution},
-              {"ox", info.origin.position.x},
-              {"oy", info.origin.position.y}};
+  Json json{{"w", info.width},
+            {"h", info.height},
+            {"res", info.resolution},
+            {"ox", info.origin.position.x},
+            {"oy", info.origin.position.y}};
+  // A costmap in the odom frame is placed in the map by map -> odom, which may turn it.
+  const double yaw = msg::toPose2D(info.origin).theta;
+  if (yaw != 0.0) json["yaw"] = yaw;
+  return json;
 }
 
 /// map_server's grey levels: free white, occupied black, unknown grey (nav2_map_server saver).

@@ -219,8 +219,13 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   function drawCostmap(index) {
     if (!costmapCanvases.has(index)) costmapCanvases.set(index, gridCanvas(D.costmaps[index], costColour));
     const c = D.costmaps[index];
-    ctx.drawImage(costmapCanvases.get(index), cx(c.ox), cy(c.oy + c.h * c.res),
+    // Turn about the grid's origin corner by its yaw (the canvas' y axis points down).
+    ctx.save();
+    ctx.translate(cx(c.ox), cy(c.oy));
+    ctx.rotate(-(c.yaw || 0));
+    ctx.drawImage(costmapCanvases.get(index), 0, -c.h * c.res * scale,
                   c.w * c.res * scale, c.h * c.res * scale);
+    ctx.restore();
   }
 
   let frame = 0, playing = false, simTime = 0, lastWall = null, speed = 1;

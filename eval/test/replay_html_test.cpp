@@ -121,6 +121,26 @@ TEST(ReplayHtml, DropsFramesCloserThanTheMinimumPeriod) {
   EXPECT_LT(html.size(), renderReplayHtml(replay).size());
 }
 
+TEST(ReplayHtml, ATurnedCostmapCarriesItsYaw) {
+  // A local costmap lives in the odom frame; placed in the map by map -> odom it may be turned,
+  // and the viewer rotates it about its origin corner.
+  ReplayData replay;
+  CostmapSnapshot snapshot;
+  snapshot.layer = "local";
+  snapshot.info.resolution = 0.05F;
+  snapshot.info.width = snapshot.info.height = 2;
+  snapshot.info.origin = msg::toPose(Pose2D{1.0, 2.0, 0.5});
+  snapshot.data.assign(4, 0);
+  replay.costmaps.push_back(snapshot);
+  snapshot.info.origin = msg::toPose(Pose2D{1.0, 2.0, 0.0});
+  replay.costmaps.push_back(snapshot);
+  const std::string html = renderReplayHtml(replay);
+  EXPECT_NE(html.find("\"yaw\":0.5"), std::string::npos);
+  EXPECT_EQ(html.find("\"yaw\"", html.find("\"yaw\":0.5") + 1), std::string::npos)
+      << "an unturned grid has no yaw key";
+  EXPECT_NE(html.find("ctx.rotate(-(c.yaw || 0))"), std::string::npos);
+}
+
 TEST(ReplayHtml, AnEmptyReplayStillRenders) {
   const ReplayData empty;
   const std::string html = renderReplayHtml(empty);
