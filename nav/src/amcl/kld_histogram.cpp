@@ -1,0 +1,96 @@
+#include "amcl/kld_histogram.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace dmsnav::nav::amcl {
+namespace {
+
+int wrapYawIndex(int k) {
+  const int m = ((k + kYawBins / 2) % kYawBins + kYawBins) % kYawBins;
+  return m - kYawBins / 2;
+}
+
+}  // namespace
+
+BinKey binKey(const Pose2D& pose) {
+  return {static_cast<int>(std::floor(pose.x / kBinSizeXy)),
+          static_cast<int>(std::floor(pose.y / kBinSizeXy)),
+          wrapYawIndex(static_cast<int>(std::floor(normalizeAngle(pose.theta) / kBinSizeYaw)))};
+}
+
+int kldSampleLimit(int bins, int min_samples, int max_samples, double pop_err, double pop_z) {
+  if (bins <= 1) return max_samples;
+  const double k1 = static_cast<double>(bins - 1);
+  const double b = 2.0 / (9.0 * k1);
+  const double c = std::sqrt(2.0 / (9.0 * k1)) * pop_z;
+  const double x = 1.0 - b + c;
+  const double n = std::ceil(k1 / (2.0 * pop_err) * x * x * x);
+  if (n < min_samples) return min_samples;
+  if (n > max_samples) return max_samples;
+  return static_cast<int>(n);
+}
+
+std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles) {
+  // Bin -> cluster label (-1 = not yet labelled).
+  std::map<BinKey, int> labels;
+  for (const auto& p : particles) labels.emplace(binKey(p.pose), -1);
+  int cluster_count = 0;
+  std::vector<BinKey> stack;
+  for (auto& [key, label] : labels) {
+    if (label >= 0) continue;
+    label = cluster_count;
+    stack.assign(1, key);
+    while (!stack.empty()) {
+      const BinKey bin = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 27; ++i) {
+        const BinKey next{bin[0] + i / 9 - 1, bin[1] + (i % 9) / 3 - 1,
+                          wrapYawIndex(bin[2] + i % 3 - 1)};
+        auto it = labels.find(next);
+        if (it == labels.end() || it->second >= 0) continue;
+        it->second = cluster_count;
+        stack.push_back(next);
+      }
+    }
+    ++cluster_count;
+  }
+  struct Sums {
+    double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0};
+    int n{0};
+  };
+  std::vector<Sums> sums(static_cast<std::size_t>(cluster_count));
+  for (const auto& p : particles) {
+    Sums& s = sums[static_cast<std::size_t>(labels.at(binKey(p.pose)))];
+    s.w += p.weight;
+    s.x += p.weight * p.pose.x;
+    s.y += p.weight * p.pose.y;
+    s.c += p.weight * std::cos(p.pose.theta);
+    s.s += p.weight * std::sin(p.pose.theta);
+    ++s.n;
+  }
+  std::vector<Cluster> out;
+  out.reserve(sums.size());
+  for (const Sums& s : sums) {
+    Cluster c;
+    c.weight = s.w;
+    c.count = s.n;
+    if (s.w > 0.0) c.mean = {s.x / s.w, s.y / s.w, std::atan2(s.s, s.c)};
+    out.push_back(c);
+  }
+  return out;
+}
+
+int heaviestCluster(const std::vector<Cluster>& clusters) {
+  int best = -1;
+  double best_weight = 0.0;
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    if (clusters[i].weight > best_weight) {
+      best_weight = clusters[i].weight;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace dmsnav::nav::amcl
