@@ -1,10 +1,13 @@
 #include "file_kind.hpp"
 
 #include <array>
+#include <fstream>
+#include <sstream>
 #include <string_view>
 
 #include "dmsnav/core/error.hpp"
 #include "dmsnav/core/yaml.hpp"
+#include "dmsnav/eval/suite.hpp"
 
 namespace dmsnav::app {
 namespace {
@@ -43,7 +46,13 @@ const char* fileKindName(FileKind kind) {
 
 FileKind detectFileKind(const std::filesystem::path& file) {
   if (file.extension() == ".xml") return FileKind::kTree;
-  const YamlNode root = loadYamlFile(file);  // missing file, bad YAML: InputError
+  std::ifstream in(file);
+  if (!in) loadYamlFile(file);  // throws the loader's missing / unreadable file error
+  std::ostringstream text;
+  text << in.rdbuf();
+  // Suites may spell vary keys as SPEC 4 does (`{pedestrians[*].speed: ...}`), which plain YAML
+  // reads as an alias; the suite loader's quoting is harmless for every other kind.
+  const YamlNode root = loadYamlString(eval::quoteFlowVaryKeys(text.str()), file.string());
   if (!root.isMap()) root.fail("a YAML mapping (scenario, suite, map or Nav2 parameters)");
   if (root.has("image")) return FileKind::kMap;
   if (root.has("scenarios")) return FileKind::kSuite;

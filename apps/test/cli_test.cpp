@@ -115,6 +115,19 @@ TEST(Cli, ValidateTellsKindsApart) {
   EXPECT_NE(r.out.find("gl_pl_1.yaml: ok (scenario"), std::string::npos) << r.out;
 }
 
+TEST(Cli, ValidateAcceptsEveryShippedSuite) {
+  // Suites spell vary keys as SPEC 4 does ({pedestrians[*].speed: ...}), which plain YAML would
+  // read as an alias.
+  std::vector<std::string> args{"validate"};
+  for (const auto& entry : fs::directory_iterator(kSource / "suites")) {
+    if (entry.path().extension() == ".yaml") args.push_back(entry.path().string());
+  }
+  ASSERT_GT(args.size(), 4u);
+  const Outcome r = cli(args);
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("table9.yaml: ok (suite, 'table9')"), std::string::npos) << r.out;
+}
+
 TEST(Cli, ValidateReportsEveryBadFileAndExitsTwo) {
   const Outcome r = cli({"validate", (kData / "bad_syntax.yaml").string(),
                          (kData / "trajectory_ok.txt").string(), (kData / "room.yaml").string()});
