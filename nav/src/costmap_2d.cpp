@@ -14,6 +14,7 @@ void Costmap2D::resize(int size_x, int size_y, double resolution, Vec2 origin) {
   size_x_ = std::max(size_x, 0);
   size_y_ = std::max(size_y, 0);
   resolution_ = resolution;
+  inv_resolution_ = 1.0 / resolution;
   origin_ = origin;
   data_.assign(static_cast<std::size_t>(size_x_) * static_cast<std::size_t>(size_y_),
                default_value_);

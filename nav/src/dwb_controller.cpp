@@ -164,6 +164,8 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   }
   steps = std::max(steps, 1);
   const double dt = params_.sim_time / steps;
+  traj.poses.reserve(static_cast<std::size_t>(steps) + 2);
+  if (costmap != nullptr) traj.cells.reserve(static_cast<std::size_t>(steps) + 2);
   auto push = [&](const Pose2D& p) {
     traj.poses.push_back(p);
     if (costmap != nullptr) traj.cells.push_back(costmap->worldToIndex(p.position()));

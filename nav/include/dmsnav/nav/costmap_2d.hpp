@@ -53,10 +53,15 @@ class Costmap2D {
     if (!inBounds(c)) return std::nullopt;
     return c;
   }
-  /// index(worldToMap(world)), or -1 off the grid (the DWB critics' per-pose lookup).
+  /// index(worldToMap(world)), or -1 off the grid: the DWB critics' per-pose lookup, done for
+  /// every pose of every sampled trajectory. It multiplies by the inverse resolution instead of
+  /// dividing, which can differ from worldToMap only for a point within one rounding error of a
+  /// cell border.
   long worldToIndex(Vec2 world) const {
-    const auto c = worldToMap(world);
-    return c ? static_cast<long>(index(c->x, c->y)) : -1;
+    const double fx = (world.x - origin_.x) * inv_resolution_;
+    const double fy = (world.y - origin_.y) * inv_resolution_;
+    if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= size_x_ || fy >= size_y_) return -1;
+    return static_cast<long>(index(static_cast<int>(fx), static_cast<int>(fy)));
   }
   /// The cell containing `world`, possibly outside the grid.
   Cell worldToMapNoBounds(Vec2 world) const;
@@ -81,6 +86,7 @@ class Costmap2D {
   int size_x_{0};
   int size_y_{0};
   double resolution_{0.05};
+  double inv_resolution_{20.0};
   Vec2 origin_{};
   uint8_t default_value_{msg::kFreeSpace};
   std::vector<uint8_t> data_{};
