@@ -1,5 +1,7 @@
 #include "arguments.hpp"
 
+#include <charconv>
+
 #include "dmsnav/core/error.hpp"
 
 namespace dmsnav::app {
@@ -36,11 +38,15 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
 std::optional<uint64_t> Arguments::unsignedValue(const std::string& name) const {
   const auto text = value(name);
   if (!text) return std::nullopt;
-  if (text->empty() || text->find_first_not_of("0123456789") != std::string::npos ||
-      text->size() > 19) {
-    fail(name, "a non-negative integer", "'" + *text + "'");
+  // Every uint64 must pass: campaign seeds span the whole range (deriveSeed), and a result
+  // line's seed is meant to be pasted back into `dmsnav run --seed`.
+  uint64_t out = 0;
+  const char* end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, out);
+  if (text->empty() || ec != std::errc() || ptr != end) {
+    fail(name, "a non-negative integer below 2^64", "'" + *text + "'");
   }
-  return std::stoull(*text);
+  return out;
 }
 
 void Arguments::fail(const std::string& field, const std::string& expected,

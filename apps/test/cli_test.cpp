@@ -85,12 +85,24 @@ TEST(Cli, RunWithoutJsonPrintsASummaryAndWritesOut) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, RunTakesAnySixtyFourBitSeed) {
+  // Campaign seeds (deriveSeed) span all of uint64; results.jsonl's seed must replay.
+  const std::string scenario = (kData / "room_scenario.yaml").string();
+  const Outcome r =
+      cli({"run", scenario, "--system", "none", "--seed", "18446744073709551615", "--json"});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("\"seed\":18446744073709551615"), std::string::npos) << r.out;
+}
+
 TEST(Cli, RunBadInputExitsTwoWithTheField) {
   const std::string scenario = (kData / "room_scenario.yaml").string();
   Outcome r = cli({"run", (kData / "missing.yaml").string()});
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_EQ(r.err.rfind("error: ", 0), 0U) << r.err;
   r = cli({"run", scenario, "--seed", "seven"});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+  r = cli({"run", scenario, "--seed", "18446744073709551616"});  // 2^64
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
   r = cli({"run", scenario, "--system", "warp"});

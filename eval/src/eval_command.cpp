@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <sstream>
 
@@ -26,6 +27,17 @@ struct EvalArgs {
 [[noreturn]] void badOption(const std::string& option, const std::string& expected,
                             const std::string& found) {
   throw InputError("command line", 0, option, expected, found);
+}
+
+/// Any uint64 (campaign seeds span the whole range).
+uint64_t seedValue(const std::string& option, const std::string& text) {
+  uint64_t out = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    badOption(option, "a non-negative integer below 2^64", text);
+  }
+  return out;
 }
 
 long long positive(const std::string& option, const std::string& text, long long max) {
@@ -68,7 +80,7 @@ EvalArgs parseEvalArgs(const std::vector<std::string>& args) {
     } else if (arg == "--jobs") {
       parsed.jobs = static_cast<int>(positive(arg, value(), 4096));
     } else if (arg == "--seed") {
-      parsed.plan.seed = static_cast<uint64_t>(positive(arg, value(), INT64_MAX));
+      parsed.plan.seed = seedValue(arg, value());
     } else if (arg == "--out") {
       parsed.out = value();
     } else if (arg == "--shard") {
