@@ -38,8 +38,9 @@ class EpisodeSystem {
 /// `none`: open-loop drive segments on /cmd_vel, zero after the last one.
 std::unique_ptr<EpisodeSystem> makeNoneSystem(const Scenario& scenario, Bus& bus,
                                               Executor& executor);
-/// `std`: nav::NavStack with /cmd_vel driven directly (no velocity mux).
-std::unique_ptr<EpisodeSystem> makeStdSystem(const Scenario& scenario, Bus& bus,
+/// `std`: nav::NavStack with /cmd_vel driven directly (no velocity mux). `seed` is the episode's:
+/// the stack derives its own streams (AMCL's particles) from it.
+std::unique_ptr<EpisodeSystem> makeStdSystem(const Scenario& scenario, uint64_t seed, Bus& bus,
                                              Executor& executor);
 
 }  // namespace dmsnav::eval

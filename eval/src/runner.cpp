@@ -37,8 +37,8 @@ void checkSystemName(const std::string& system) {
 }
 
 std::unique_ptr<EpisodeSystem> makeSystem(const std::string& system, const Scenario& scenario,
-                                          Bus& bus, Executor& executor) {
-  if (system == "std") return makeStdSystem(scenario, bus, executor);
+                                          uint64_t seed, Bus& bus, Executor& executor) {
+  if (system == "std") return makeStdSystem(scenario, seed, bus, executor);
   return makeNoneSystem(scenario, bus, executor);
 }
 
@@ -167,7 +167,7 @@ EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint6
   Executor executor(bus);
   sim::Simulation sim(world, bus, executor);
   EpisodeObserver observer(bus, sim, poses.goal);
-  std::unique_ptr<EpisodeSystem> sys = makeSystem(system, scenario, bus, executor);
+  std::unique_ptr<EpisodeSystem> sys = makeSystem(system, scenario, seed, bus, executor);
   std::optional<ReplayRecorder> recorder;
   if (options.record_replay) recorder.emplace(bus, sim, options.replay_frame_period);
   publishMapAndInitialPose(bus, scenario, poses.start);

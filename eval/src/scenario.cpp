@@ -128,6 +128,10 @@ Scenario loadScenarioYaml(const YamlNode& root, const std::filesystem::path& fil
   if (auto n = root.get("drive")) s.drive = parseDrive(*n);
   if (auto n = root.get("localization")) {
     s.localization = n->asEnum({"amcl", "mapping", "odometry", "ground_truth"});
+    if (s.localization == "mapping" || s.localization == "ground_truth") {
+      n->fail("amcl or odometry (SPEC 4's '" + s.localization + "' is not implemented)",
+              s.localization);
+    }
   }
   if (auto n = root.get("params")) s.params_file = resolveExistingFile(*n, base);
   if (auto n = root.get("tree")) s.tree_file = resolveExistingFile(*n, base);

@@ -1,13 +1,17 @@
+#include "dmsnav/core/random.hpp"
 #include "dmsnav/nav/nav_stack.hpp"
 #include "episode_system.hpp"
 
 namespace dmsnav::eval {
 namespace {
 
+/// The stack's random stream, independent of the simulator's and the random poses'.
+constexpr uint64_t kLocalizationStream = 0x6c6f63616c;  // "local"
+
 class StdSystem : public EpisodeSystem {
  public:
-  StdSystem(const Scenario& scenario, Bus& bus, Executor& executor)
-      : stack_(options(scenario), bus, executor) {}
+  StdSystem(const Scenario& scenario, uint64_t seed, Bus& bus, Executor& executor)
+      : stack_(options(scenario, seed), bus, executor) {}
   void start(const std::optional<Pose2D>& goal) override {
     if (goal) stack_.navigateToPose(*goal);
   }
@@ -29,11 +33,14 @@ class StdSystem : public EpisodeSystem {
   std::map<std::string, int> recoveries() const override { return stack_.recoveryCounts(); }
 
  private:
-  static nav::NavStackOptions options(const Scenario& scenario) {
+  static nav::NavStackOptions options(const Scenario& scenario, uint64_t seed) {
     nav::NavStackOptions out;
     out.params_file = scenario.params_file;
     out.tree_file = scenario.tree_file;
     out.direct_cmd_vel = true;  // no supervisor: the controller drives /cmd_vel (SPEC 5)
+    out.localization = scenario.localization == "odometry" ? nav::LocalizationMode::kOdometry
+                                                           : nav::LocalizationMode::kAmcl;
+    out.seed = deriveSeed(seed, kLocalizationStream);
     return out;
   }
   nav::NavStack stack_;
@@ -41,9 +48,9 @@ class StdSystem : public EpisodeSystem {
 
 }  // namespace
 
-std::unique_ptr<EpisodeSystem> makeStdSystem(const Scenario& scenario, Bus& bus,
+std::unique_ptr<EpisodeSystem> makeStdSystem(const Scenario& scenario, uint64_t seed, Bus& bus,
                                              Executor& executor) {
-  return std::make_unique<StdSystem>(scenario, bus, executor);
+  return std::make_unique<StdSystem>(scenario, seed, bus, executor);
 }
 
 }  // namespace dmsnav::eval

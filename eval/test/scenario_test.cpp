@@ -101,7 +101,7 @@ TEST(Scenario, DefaultsWhenOptionalKeysAreAbsent) {
   EXPECT_TRUE(s.end_on_collision);
   ASSERT_EQ(s.expectations.size(), 1U);
   EXPECT_EQ(s.expectations[0].name, "no_collision");
-  EXPECT_EQ(s.localization, "odometry");
+  EXPECT_EQ(s.localization, "amcl");  // Nav2's localization, as SPEC 4 shows
 }
 
 TEST(Scenario, ParsesFaultsBatteryDriveAndDebug) {
@@ -259,6 +259,8 @@ TEST(ScenarioBadInput, ContradictoryFaults) {
 TEST(ScenarioBadInput, UnknownEnumsAndExpectations) {
   expectError(kBase + "robot2: 1\n", "robot2", 4, "unknown key");
   expectError(kBase + "localization: gps\n", "localization", 4, "one of: amcl");
+  expectError(kBase + "localization: mapping\n", "localization", 4, "not implemented");
+  expectError(kBase + "localization: ground_truth\n", "localization", 4, "not implemented");
   expectError(kBase + "expect: [reach_the_goal]\n", "expect[0]", 4, "reach_goal");
   expectError(kBase + "expect: [restarted: gps]\n", "expect[0].restarted", 4, "lidar");
   expectError("name: x\nmap: room.yaml\nrobot: {preset: roomba, start: [1, 1, 0]}\n",

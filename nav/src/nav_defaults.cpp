@@ -7,6 +7,32 @@ const char* const kDefaultParamsYaml =
     R"yaml(# dmsnav's default navigation parameters: Nav2 Humble's nav2_params.yaml (TurtleBot3 waffle_pi)
 # values for the sections dmsnav implements. nav/src/nav_defaults.cpp embeds this exact text
 # (a test keeps the two identical). A scenario's params file is laid over it key by key.
+amcl:
+  ros__parameters:
+    alpha1: 0.2
+    alpha2: 0.2
+    alpha3: 0.2
+    alpha4: 0.2
+    alpha5: 0.2
+    laser_likelihood_max_dist: 2.0
+    laser_max_range: 100.0
+    laser_min_range: -1.0
+    laser_model_type: "likelihood_field"
+    max_beams: 60
+    max_particles: 2000
+    min_particles: 500
+    pf_err: 0.05
+    pf_z: 0.99
+    recovery_alpha_fast: 0.0
+    recovery_alpha_slow: 0.0
+    resample_interval: 1
+    robot_model_type: "nav2_amcl::DifferentialMotionModel"
+    sigma_hit: 0.2
+    update_min_a: 0.2
+    update_min_d: 0.25
+    z_hit: 0.5
+    z_rand: 0.5
+
 bt_navigator:
   ros__parameters:
     global_frame: map

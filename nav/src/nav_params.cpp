@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/nav/amcl.hpp"
 #include "dmsnav/nav/footprint.hpp"
 #include "dmsnav/nav/layer_registry.hpp"
 #include "dmsnav/nav/layered_costmap.hpp"
@@ -15,7 +16,6 @@ using Nodes = std::vector<YamlNode>;
 
 // Nav2 nodes dmsnav does not implement: accepted as whole sections and reported.
 constexpr std::string_view kUnimplementedSections[] = {
-    "amcl",
     "map_server",
     "map_saver",
     "smoother_server",
@@ -37,9 +37,13 @@ constexpr std::string_view kUnimplementedSections[] = {
     "global_costmap_rclcpp_node",
     "local_costmap_rclcpp_node"};
 
-constexpr std::string_view kImplementedSections[] = {"bt_navigator",   "controller_server",
-                                                     "planner_server", "behavior_server",
-                                                     "local_costmap",  "global_costmap"};
+constexpr std::string_view kImplementedSections[] = {"bt_navigator",
+                                                     "controller_server",
+                                                     "planner_server",
+                                                     "behavior_server",
+                                                     "local_costmap",
+                                                     "global_costmap",
+                                                     "amcl"};
 
 std::string canonical(const std::string& plugin) { return LayerRegistry::canonicalName(plugin); }
 
@@ -451,6 +455,8 @@ NavParams load(const Nodes& roots, const LayerRegistry* registry) {
       readCostmap(rosParameters(roots, "global_costmap", true, report), "global_costmap", report);
   out.planner = readPlanner(rosParameters(roots, "planner_server", false, report), report);
   out.behavior = readBehavior(rosParameters(roots, "behavior_server", false, report), report);
+  ParamSection amcl(rosParameters(roots, "amcl", false, report), "amcl", report);
+  readAmclParams(amcl, out.amcl);
   const LayerRegistry builtins = LayerRegistry::withBuiltins();
   const LayerRegistry& reg = registry != nullptr ? *registry : builtins;
   validateLayers(out.local_costmap, reg, report);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "dmsnav/nav/amcl.hpp"
 #include "dmsnav/nav/behavior_server.hpp"
 #include "dmsnav/nav/bt_navigator.hpp"
 #include "dmsnav/nav/controller_server.hpp"
@@ -13,12 +14,24 @@
 
 namespace dmsnav::nav {
 
+namespace {
+
+std::unique_ptr<Localization> makeLocalization(const NavStackOptions& options,
+                                               const NavParams& params, Bus& bus) {
+  if (options.localization == LocalizationMode::kAmcl) {
+    return std::make_unique<AmclLocalization>(params.amcl, bus, options.seed);
+  }
+  return std::make_unique<OdometryLocalization>(bus);
+}
+
+}  // namespace
+
 struct NavStack::Impl {
   Impl(const NavStackOptions& options, Bus& bus, Executor& executor)
       : builtins(LayerRegistry::withBuiltins()),
         registry(options.layer_registry != nullptr ? *options.layer_registry : builtins),
         params(loadNavParams(options.params_file, &registry)),
-        robot(bus, std::make_unique<OdometryLocalization>(bus)),
+        robot(bus, makeLocalization(options, params, bus)),
         global(params.global_costmap, bus, robot, registry, report),
         local(params.local_costmap, bus, robot, registry, report),
         planner(params.planner, bus, global, robot),
@@ -74,6 +87,7 @@ const std::vector<std::string>& NavStack::unsupportedParameters() const {
 const NavParams& NavStack::params() const { return impl_->params; }
 double NavStack::distanceRemaining() const { return impl_->controller.distanceToGoal(); }
 std::optional<Pose2D> NavStack::estimatedPose() const { return impl_->robot.pose(Frame::kMap); }
+const Localization& NavStack::localization() const { return impl_->robot.localization(); }
 CostmapNode& NavStack::localCostmap() { return impl_->local; }
 CostmapNode& NavStack::globalCostmap() { return impl_->global; }
 

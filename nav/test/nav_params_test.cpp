@@ -67,7 +67,9 @@ TEST(NavParams, LoadsNav2HumbleFileAndReportsWhatIsNotImplemented) {
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
   const NavParams p = loadNavParams(file);
   EXPECT_DOUBLE_EQ(p.controller.controllers.at("FollowPath").max_vel_x, 0.26);
-  EXPECT_TRUE(contains(p.unsupported, "amcl (node not implemented)"));
+  EXPECT_FALSE(contains(p.unsupported, "amcl (node not implemented)"));  // AmclLocalization
+  EXPECT_EQ(p.amcl.max_particles, 2000);
+  EXPECT_DOUBLE_EQ(p.amcl.update_min_d, 0.25);
   EXPECT_TRUE(contains(p.unsupported, "velocity_smoother (node not implemented)"));
   EXPECT_TRUE(contains(p.unsupported, "controller_server.FollowPath.debug_trajectory_details"));
   EXPECT_TRUE(contains(p.unsupported, "bt_navigator.plugin_lib_names"));

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "dmsnav/core/event.hpp"
+#include "dmsnav/nav/amcl.hpp"
 #include "dmsnav/nav/costmap_node.hpp"
 #include "dmsnav/nav/nav_params.hpp"
 #include "support/unicycle_sim.hpp"
@@ -57,6 +58,26 @@ TEST(NavStack, ReachesGoalAroundAWallWithDefaultTree) {
   EXPECT_EQ(ep.sim->contactTicks(), 0);
   // The path goes around the wall's top end (y > 4), so it is much longer than 5.5 m.
   EXPECT_GT(ep.sim->pathLength(), 8.0);
+}
+
+TEST(NavStack, LocalizesWithAmclWhenAsked) {
+  NavStackOptions options;
+  options.localization = LocalizationMode::kAmcl;
+  options.seed = 3;
+  Episode amcl(roomWithWall(), {1.0, 1.0, 0.0}, options);
+  const auto* filter = dynamic_cast<const AmclLocalization*>(&amcl.stack->localization());
+  ASSERT_NE(filter, nullptr);
+  EXPECT_EQ(filter->particleCount(),
+            static_cast<std::size_t>(amcl.stack->params().amcl.max_particles));
+  amcl.executor.runFor(Duration::fromMilliseconds(100));
+  amcl.stack->navigateToPose({6.5, 1.0, 0.0});
+  EXPECT_EQ(amcl.run(200.0), NavStatus::kSucceeded) << amcl.stack->abortReason();
+  EXPECT_GT(filter->updateCount(), 5) << "the filter updates as the robot drives";
+  EXPECT_LT(distance(amcl.sim->pose().position(), {6.5, 1.0}), 0.3);
+
+  Episode odometry(roomWithWall(), {1.0, 1.0, 0.0});
+  EXPECT_NE(dynamic_cast<const OdometryLocalization*>(&odometry.stack->localization()), nullptr)
+      << "the library default";
 }
 
 TEST(NavStack, RunsNav2HumbleDefaultTreeUnchanged) {

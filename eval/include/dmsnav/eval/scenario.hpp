@@ -47,7 +47,7 @@ struct Scenario {
   bool end_on_collision{true};
   std::vector<Expectation> expectations{};
   std::vector<DriveSegment> drive{};
-  std::string localization{"odometry"};  ///< amcl | mapping | odometry | ground_truth
+  std::string localization{"amcl"};  ///< amcl | odometry (mapping, ground_truth: not implemented)
   std::filesystem::path params_file{};   ///< Nav2-style overrides (absolute; empty = none)
   std::filesystem::path tree_file{};     ///< navigator tree (absolute; empty = default)
   /// Test-only: the episode throws (`throw`) or aborts the process (`abort`) at `crash_at` s, so

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "dmsnav/nav/amcl.hpp"
 #include "dmsnav/nav/layer.hpp"
 
 namespace dmsnav::nav {
@@ -129,6 +130,7 @@ struct NavParams {
   ControllerParams controller{};
   BehaviorParams behavior{};
   NavigatorParams navigator{};
+  AmclParams amcl{};  ///< used when the stack localizes with AMCL (NavStackOptions::localization)
   /// Nav2 keys seen that dmsnav does not implement (dotted paths, in file order).
   std::vector<std::string> unsupported{};
 };

@@ -27,8 +27,15 @@ struct NavParams;     // nav_params.hpp
 class LayerRegistry;  // layer_registry.hpp
 class RobotState;     // localization.hpp
 class CostmapNode;    // costmap_node.hpp
+class Localization;   // localization.hpp
 
 enum class NavStatus { kIdle, kRunning, kSucceeded, kAborted, kCanceled };
+
+/// Where map -> odom comes from.
+enum class LocalizationMode {
+  kOdometry,  ///< fixed at what the initial pose implies (odometry drift stays)
+  kAmcl,      ///< AmclLocalization with the parameter file's `amcl` section (SPEC 6)
+};
 
 struct NavStackOptions {
   /// Nav2-style parameter file overriding the defaults (empty = defaults only).
@@ -44,6 +51,9 @@ struct NavStackOptions {
   /// Executor priority of the stack's components (ties at one instant run lowest first);
   /// higher than the simulator's so sensors are fresh when the stack runs.
   int priority{10};
+  LocalizationMode localization{LocalizationMode::kOdometry};
+  /// Seeds the stack's own randomness (AMCL's particles); the runner passes the episode seed.
+  uint64_t seed{0};
 };
 
 class NavStack {
@@ -72,6 +82,8 @@ class NavStack {
   double distanceRemaining() const;
   /// The robot's estimated pose in the map frame (odometry + localization).
   std::optional<Pose2D> estimatedPose() const;
+  /// The localization in use (an AmclLocalization under LocalizationMode::kAmcl).
+  const Localization& localization() const;
   CostmapNode& localCostmap();
   CostmapNode& globalCostmap();
 
