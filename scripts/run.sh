@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh release
-build/release/apps/dmsnav eval thesis --out results/thesis --replay failures "$@"
+# Replays of the first 20 failed episodes (all of them: --replay failures; it reruns each one).
+build/release/apps/dmsnav eval thesis --out results/thesis --replay 20 "$@"
 echo "report: results/thesis/report.md"
