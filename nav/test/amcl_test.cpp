@@ -204,6 +204,51 @@ TEST(Amcl, SetInitialPoseParameterInitialisesWithoutTopic) {
   EXPECT_EQ(amcl.particleCount(), 2000u);
 }
 
+msg::Odometry odomAt(double seconds, const Pose2D& pose) {
+  msg::Odometry o;
+  o.header.stamp = Time::fromSeconds(seconds);
+  o.pose.pose = msg::toPose(pose);
+  return o;
+}
+
+TEST(Amcl, InitialPoseAddsTheOdometrySinceItsStamp) {
+  Bus bus;
+  bus.publish("/map", room());
+  AmclLocalization amcl(AmclParams{}, bus, 1);
+  amcl.onOdometry(odomAt(0.0, {0.0, 0.0, 0.0}));
+  amcl.onOdometry(odomAt(1.0, {1.0, 0.0, 0.0}));
+  msg::PoseStamped initial;
+  initial.header.frame_id = "map";
+  initial.header.stamp = Time::fromSeconds(0.0);  // where the robot was at t = 0
+  initial.pose = msg::toPose({3.0, 2.0, kPi / 2});
+  bus.publish("/initialpose", initial);
+  // amcl_node handleInitialPose: the 1 m driven since then (along the robot's x) is added.
+  const Pose2D now = amcl.mapToOdom()->compose({1.0, 0.0, 0.0});
+  EXPECT_NEAR(now.x, 3.0, 1e-9);
+  EXPECT_NEAR(now.y, 3.0, 1e-9);
+  EXPECT_NEAR(amcl.estimate()->y, 3.0, 1e-9);
+  // Initial poses in another frame are ignored, as amcl does.
+  initial.header.frame_id = "odom";
+  initial.pose = msg::toPose({0.0, 0.0, 0.0});
+  bus.publish("/initialpose", initial);
+  EXPECT_NEAR(amcl.estimate()->y, 3.0, 1e-9);
+}
+
+TEST(Amcl, AScanWaitsForOdometryCoveringItsStamp) {
+  Harness h(AmclParams{}, 8, 0.0);
+  h.drive(0.0, 0.0, 0.3);
+  ASSERT_EQ(h.amcl().updateCount(), 1);
+  // A scan stamped after the newest odometry (the robot turned 0.5 rad meanwhile).
+  msg::LaserScan scan = *h.bus().latest<msg::LaserScan>("/scan");
+  const Time later = h.bus().now() + Duration::fromSeconds(0.5);
+  scan.header.stamp = later;
+  h.bus().publish("/scan", scan);
+  EXPECT_EQ(h.amcl().updateCount(), 1);  // deferred, not processed with stale odometry
+  msg::Odometry odom = odomAt(later.seconds(), {0.0, 0.0, 0.5});
+  h.amcl().onOdometry(odom);
+  EXPECT_EQ(h.amcl().updateCount(), 2);
+}
+
 void runFixedEpisode(Harness& h) {
   for (int i = 0; i < 12; ++i) h.drive(kSpeed, kTurn, 1.0);
 }
