@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <string>
 
 #include "dmsnav/nav/amcl.hpp"
@@ -75,8 +76,13 @@ void readAmclParams(ParamSection& p, AmclParams& out) {
   if (out.min_particles > out.max_particles) {
     const std::string found = "min_particles " + std::to_string(out.min_particles) +
                               " > max_particles " + std::to_string(out.max_particles);
-    auto at = p.raw(p.has("min_particles") ? "min_particles" : "max_particles");
-    at->fail("min_particles <= max_particles", found);
+    // Blame the key the user wrote (the project defaults may hold the other one).
+    const auto user = p.userKeys();
+    const bool user_min = std::find(user.begin(), user.end(), "min_particles") != user.end();
+    const bool user_max = std::find(user.begin(), user.end(), "max_particles") != user.end();
+    const char* key =
+        user_min || (!user_max && p.has("min_particles")) ? "min_particles" : "max_particles";
+    p.raw(key)->fail("min_particles <= max_particles", found);
   }
   out.pf_err = p.number("pf_err", out.pf_err, 1e-6, 1.0);
   out.pf_z = p.number("pf_z", out.pf_z, 1e-6, 10.0);

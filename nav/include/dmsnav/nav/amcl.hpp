@@ -81,7 +81,7 @@ struct AmclParams {
   Pose2D laser_pose{};
 };
 
-/// Reads the `amcl` ros__parameters section into `out` (defaults for absent keys) and calls
+/// Reads the `amcl` ros__parameters section into `out` (absent keys keep out's values) and calls
 /// section.finish(). Unsupported laser or motion models, out-of-range values and
 /// min_particles > max_particles throw InputError naming the file, line and key.
 void readAmclParams(ParamSection& section, AmclParams& out);
