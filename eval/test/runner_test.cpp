@@ -182,6 +182,24 @@ TEST(Runner, StdNavigatesToTheGoalAndReportsItsRecoveries) {
   EXPECT_FALSE(run.replay->costmaps.empty()) << "costmap snapshots are recorded";
 }
 
+TEST(Runner, AmclKeepsTheStdRobotOnTheGoalWhereOdometryDrifts) {
+  // A 7 m house pair (seed from the house_goals suite): with odometry only, the navigator
+  // "arrives" 0.76 m from the true goal (slip and yaw bias); AMCL corrects map -> odom from the
+  // scans and the true pose ends within the goal checker's tolerance.
+  Scenario s =
+      loadScenarioFile(fs::path(DMSNAV_SOURCE_DIR) / "scenarios/house/goals_template.yaml");
+  const uint64_t seed = 11261472412502004511ULL;
+  s.localization = "amcl";
+  const EpisodeResult amcl = runEpisode(s, "std", seed).result;
+  s.localization = "odometry";
+  const EpisodeResult odometry = runEpisode(s, "std", seed).result;
+  EXPECT_EQ(amcl.outcome, Outcome::kSuccess) << outcomeName(amcl.outcome);
+  ASSERT_TRUE(amcl.metrics.final_goal_distance && odometry.metrics.final_goal_distance);
+  EXPECT_LT(*amcl.metrics.final_goal_distance, 0.35);
+  EXPECT_GT(*odometry.metrics.final_goal_distance, 0.5);
+  EXPECT_EQ(odometry.outcome, Outcome::kFailed) << "the navigator believed it had arrived";
+}
+
 TEST(Runner, ReplayRecordsFramesWithScanPointsInTheMapFrame) {
   const Scenario s = room("time_limit: 30\ndrive: [{until: 2.0, v: 0.2}]\n");
   RunOptions options;

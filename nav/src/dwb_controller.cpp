@@ -166,9 +166,14 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   const double dt = params_.sim_time / steps;
   traj.poses.reserve(static_cast<std::size_t>(steps) + 2);
   if (costmap != nullptr) traj.cells.reserve(static_cast<std::size_t>(steps) + 2);
+  traj.all_on_grid = costmap != nullptr;
   auto push = [&](const Pose2D& p) {
     traj.poses.push_back(p);
-    if (costmap != nullptr) traj.cells.push_back(costmap->worldToIndex(p.position()));
+    if (costmap != nullptr) {
+      const long cell = costmap->worldToIndex(p.position());
+      traj.all_on_grid = traj.all_on_grid && cell >= 0;
+      traj.cells.push_back(cell);
+    }
   };
   push(start);
   Pose2D pose = start;

@@ -171,6 +171,12 @@ std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {
   std::size_t start = 0;
   if (aggregation_ == Aggregation::kLast && !stop_on_failure_) start = trajectory.poses.size() - 1;
   const bool forward = kind_ == Kind::kPathAlign || kind_ == Kind::kGoalAlign;
+  if (!forward && aggregation_ == Aggregation::kLast && grid_ready_ &&
+      trajectory.cells.size() == trajectory.poses.size() && trajectory.all_on_grid) {
+    // A prepared grid has no unreachable cell (the spread covers the whole costmap) and every
+    // pose is on the grid, so stop_on_failure finds nothing: the score is the last pose's.
+    return (*grid_)[static_cast<std::size_t>(trajectory.cells.back())];
+  }
   for (std::size_t i = start; i < trajectory.poses.size(); ++i) {
     std::optional<double> v;
     if (forward) {

@@ -22,6 +22,8 @@ struct Trajectory2D {
   /// Costmap index of each pose (-1 off the grid), filled once by the controller so critics
   /// looking up the same poses do not repeat the conversion; empty = critics convert themselves.
   std::vector<long> cells{};
+  /// With `cells` filled: whether every one of them is on the grid.
+  bool all_on_grid{false};
 };
 
 /// The costmap index of pose `i` of `t` (-1 off the grid), from the cache when it is filled.
