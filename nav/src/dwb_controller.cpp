@@ -178,8 +178,14 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   push(start);
   Pose2D pose = start;
   Pose2D vel = start_vel;
-  double c = std::cos(pose.theta);
-  double s = std::sin(pose.theta);
+  // Every sample of a cycle starts at the same pose: its heading's cos and sin are kept.
+  if (start.theta != start_theta_) {
+    start_theta_ = start.theta;
+    start_cos_ = std::cos(start.theta);
+    start_sin_ = std::sin(start.theta);
+  }
+  double c = start_cos_;
+  double s = start_sin_;
   // Once the velocity has reached the command, every step turns by the same angle: the heading's
   // cosine and sine then advance by one fixed rotation instead of two library calls per step.
   double step_turn = 0.0;
@@ -210,6 +216,8 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   }
   // Nav2 appends the final pose a second time when include_last_point is set.
   if (params_.include_last_point) push(pose);
+  traj.end_cos = c;
+  traj.end_sin = s;
 }
 
 bool DwbController::transformPlan(const Costmap2D& costmap, const Pose2D& pose,

@@ -179,7 +179,15 @@ std::optional<double> MapGridCritic::score(const Trajectory2D& trajectory) {
   }
   for (std::size_t i = start; i < trajectory.poses.size(); ++i) {
     std::optional<double> v;
-    if (forward) {
+    if (forward && i + 1 == trajectory.poses.size() &&
+        trajectory.cells.size() == trajectory.poses.size()) {
+      const Pose2D& p = trajectory.poses[i];
+      const Vec2 ahead{p.x + forward_point_distance_ * trajectory.end_cos,
+                       p.y + forward_point_distance_ * trajectory.end_sin};
+      if (const long cell = costmap_->worldToIndex(ahead); cell >= 0) {
+        v = (*grid_)[static_cast<std::size_t>(cell)];
+      }
+    } else if (forward) {
       v = scorePose(trajectory.poses[i]);
     } else if (const long cell = trajectoryCell(trajectory, i, *costmap_); cell >= 0) {
       v = (*grid_)[static_cast<std::size_t>(cell)];

@@ -63,6 +63,10 @@ class DwbController {
   std::vector<Pose2D> transformed_;
   std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
   uint64_t cycle_{0};
+  // cos / sin of the last start heading (generateTrajectory is const; this is a cache).
+  mutable double start_theta_{0.0};
+  mutable double start_cos_{1.0};
+  mutable double start_sin_{0.0};
 };
 
 }  // namespace dmsnav::nav

@@ -24,6 +24,10 @@ struct Trajectory2D {
   std::vector<long> cells{};
   /// With `cells` filled: whether every one of them is on the grid.
   bool all_on_grid{false};
+  /// With `cells` filled: cos and sin of the last pose's heading, as the generator carried them
+  /// (the align critics' forward point).
+  double end_cos{1.0};
+  double end_sin{0.0};
 };
 
 /// The costmap index of pose `i` of `t` (-1 off the grid), from the cache when it is filled.
