@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "bench_support.hpp"
 #include "dmsnav/core/map_io.hpp"
 #include "dmsnav/nav/costmap_node.hpp"
 #include "dmsnav/nav/dwb_controller.hpp"
@@ -19,34 +20,10 @@
 namespace dmsnav::nav {
 namespace {
 
-std::filesystem::path houseMap() {
-  return std::filesystem::path(DMSNAV_SOURCE_DIR) / "worlds/house.yaml";
-}
+using bench::houseMap;
 
-/// A scan of 360 beams from `pose` against the map (no noise).
 msg::LaserScan scanFrom(const msg::OccupancyGrid& map, const Pose2D& pose, Time stamp) {
-  msg::LaserScan s;
-  s.header.stamp = stamp;
-  s.angle_increment = static_cast<float>(2.0 * kPi / 360.0);
-  s.angle_max = s.angle_increment * 359.0F;
-  s.range_min = 0.12F;
-  s.range_max = 3.5F;
-  const Pose2D origin = msg::toPose2D(map.info.origin);
-  for (int i = 0; i < 360; ++i) {
-    const double a = pose.theta + i * s.angle_increment;
-    float range = std::numeric_limits<float>::infinity();
-    for (double r = 0.12; r <= 3.5; r += 0.0125) {
-      const int x = static_cast<int>((pose.x + r * std::cos(a) - origin.x) / map.info.resolution);
-      const int y = static_cast<int>((pose.y + r * std::sin(a) - origin.y) / map.info.resolution);
-      if (x < 0 || y < 0 || x >= static_cast<int>(map.info.width) ||
-          y >= static_cast<int>(map.info.height) || map.data[y * map.info.width + x] >= 65) {
-        range = static_cast<float>(r);
-        break;
-      }
-    }
-    s.ranges.push_back(range);
-  }
-  return s;
+  return bench::scanFrom(map, pose, stamp, 0.12F, 3.5F, 65);
 }
 
 /// A free pose in the house: the first free cell scanning from the map centre.
