@@ -51,8 +51,8 @@ class ImuSensor : public Component {
 
 /// Wheel odometry: integrates the true body motion between its ticks with multiplicative slip
 /// noise and a per-episode yaw-rate bias while the wheels turn. Starts at the true start pose
-/// (OdomOrigin::kWorld) or at the identity (kStart). It keeps integrating while its driver is dead (the encoders
-/// still count), so it resumes where the wheels are.
+/// (OdomOrigin::kWorld) or at the identity (kStart). It keeps integrating while its driver is dead
+/// (the encoders still count), so it resumes where the wheels are.
 class OdomSensor : public Component {
  public:
   explicit OdomSensor(SimState& state);

@@ -48,8 +48,8 @@ struct Scenario {
   std::vector<Expectation> expectations{};
   std::vector<DriveSegment> drive{};
   std::string localization{"amcl"};  ///< amcl | odometry (mapping, ground_truth: not implemented)
-  std::filesystem::path params_file{};   ///< Nav2-style overrides (absolute; empty = none)
-  std::filesystem::path tree_file{};     ///< navigator tree (absolute; empty = default)
+  std::filesystem::path params_file{};  ///< Nav2-style overrides (absolute; empty = none)
+  std::filesystem::path tree_file{};    ///< navigator tree (absolute; empty = default)
   /// Test-only: the episode throws (`throw`) or aborts the process (`abort`) at `crash_at` s, so
   /// campaign tests can prove a crashing episode is recorded as `error`.
   std::optional<double> crash_at{};
