@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
 
 namespace dmsnav::nav {
 
@@ -13,6 +12,8 @@ constexpr float kCostObs = 254.0F;
 constexpr float kCostNeutral = 50.0F;
 constexpr float kCostFactor = 0.8F;
 constexpr float kPathStep = 0.5F;
+constexpr std::size_t kPriorityBufSize = 10000;         // PRIORITYBUFSIZE
+constexpr float kPriorityIncrement = 2 * kCostNeutral;  // priInc
 
 }  // namespace
 
@@ -41,70 +42,108 @@ void NavfnPlanner::setCosts(const Costmap2D& costmap, Cell robot) {
   cost_.assign(n, kCostObs);
   for (int y = 0; y < ny_; ++y) {
     for (int x = 0; x < nx_; ++x) {
-      // NavFn::setCostmap: the outer border is an obstacle so the wavefront stays inside.
+      // NavFn::setupNavFn: the outer border is an obstacle so the wavefront stays inside.
       if (x == 0 || y == 0 || x == nx_ - 1 || y == ny_ - 1) continue;
-      const uint8_t c = costmap.cost(x, y);
-      float v = kCostObs;
+      // NavFn::setCostmap (ROS costs): into NavFn's unsigned char costs, truncated.
+      const int c = costmap.cost(x, y);
+      int v = static_cast<int>(kCostObs);
       if (c < msg::kInscribedInflatedObstacle) {
-        v = std::min(kCostNeutral + kCostFactor * static_cast<float>(c), kCostObs - 1.0F);
+        v = static_cast<int>(kCostNeutral + kCostFactor * c);
+        if (v >= static_cast<int>(kCostObs)) v = static_cast<int>(kCostObs) - 1;
       } else if (c == msg::kNoInformation && params_.allow_unknown) {
-        v = kCostObs - 1.0F;
+        v = static_cast<int>(kCostObs) - 1;
       }
-      cost_[costmap.index(x, y)] = v;
+      cost_[costmap.index(x, y)] = static_cast<float>(v);
     }
   }
   // navfn_planner clears the robot's own cell: it cannot be an obstacle.
   cost_[costmap.index(robot.x, robot.y)] = kCostNeutral;
 }
 
-float NavfnPlanner::updatedPotential(int n) const {
-  // NavFn::updateCell: the planar-wave approximation from the two best neighbours.
-  const float l = (n % nx_) > 0 ? potential_[n - 1] : kPotHigh;
-  const float r = (n % nx_) < nx_ - 1 ? potential_[n + 1] : kPotHigh;
-  const float u = n >= nx_ ? potential_[n - nx_] : kPotHigh;
-  const float d = n + nx_ < nx_ * ny_ ? potential_[n + nx_] : kPotHigh;
-  float ta = std::min(l, r);
-  float tc = std::min(u, d);
+bool NavfnPlanner::push(std::vector<int>& buffer, int n) {
+  // NavFn's push_cur / push_next / push_over: not pending, not an obstacle, room in the
+  // PRIORITYBUFSIZE buffer. Border cells are obstacles except perhaps the robot's own cell; they
+  // are never queued, so updateCell's four neighbours always exist.
+  const int x = n % nx_;
+  const int y = n / nx_;
+  if (x < 1 || y < 1 || x >= nx_ - 1 || y >= ny_ - 1) return false;
+  if (pending_[n] || cost_[n] >= kCostObs || buffer.size() >= kPriorityBufSize) return false;
+  buffer.push_back(n);
+  pending_[n] = 1;
+  return true;
+}
+
+void NavfnPlanner::updateCell(int n) {
+  // NavFn::updateCell: the planar-wave approximation from the two best neighbours, then the
+  // neighbours it can improve go to the current-threshold block or the overflow block. The
+  // constants are NavFn's double literals (its arithmetic is mixed float / double).
+  const float l = potential_[n - 1];
+  const float r = potential_[n + 1];
+  const float u = potential_[n - nx_];
+  const float d = potential_[n + nx_];
+  float tc = l < r ? l : r;
+  float ta = u < d ? u : d;
+  if (!(cost_[n] < kCostObs)) return;
   const float hf = cost_[n];
   float dc = tc - ta;
   if (dc < 0) {
     dc = -dc;
     ta = tc;
   }
-  if (dc >= hf) return ta + hf;
-  const float dd = dc / hf;
-  const float v = -0.2301F * dd * dd + 0.5307F * dd + 0.7040F;
-  return ta + hf * v;
+  float pot = 0.0F;
+  if (dc >= hf) {
+    pot = ta + hf;
+  } else {
+    const float dd = dc / hf;
+    const float v = static_cast<float>(-0.2301 * dd * dd + 0.5307 * dd + 0.7040);
+    pot = ta + hf * v;
+  }
+  if (!(pot < potential_[n])) return;
+  constexpr double kInvSqrt2 = 0.707106781;
+  const float le = static_cast<float>(kInvSqrt2 * cost_[n - 1]);
+  const float re = static_cast<float>(kInvSqrt2 * cost_[n + 1]);
+  const float ue = static_cast<float>(kInvSqrt2 * cost_[n - nx_]);
+  const float de = static_cast<float>(kInvSqrt2 * cost_[n + nx_]);
+  potential_[n] = pot;
+  std::vector<int>& block = pot < threshold_ ? next_ : over_;
+  if (l > pot + le) push(block, n - 1);
+  if (r > pot + re) push(block, n + 1);
+  if (u > pot + ue) push(block, n - nx_);
+  if (d > pot + de) push(block, n + nx_);
 }
 
 void NavfnPlanner::propagate(Cell robot, Cell goal) {
+  // NavFn::calcNavFnDijkstra(atStart = true) as navfn_planner calls it: NavFn's goal is the
+  // robot (the wave spreads from it) and its start is the goal; the propagation stops after the
+  // first cycle that gives the goal cell a potential, or after max(nx ny / 20, nx + ny) cycles.
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   potential_.assign(n, kPotHigh);
-  done_.assign(n, 0);
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const int start = robot.y * nx_ + robot.x;
+  pending_.assign(n, 0);
+  cur_.clear();
+  next_.clear();
+  over_.clear();
+  threshold_ = kCostObs;
+  const int origin = robot.y * nx_ + robot.x;
   const int target = goal.y * nx_ + goal.x;
-  potential_[start] = 0.0F;
-  open.push({0.0F, start});
-  while (!open.empty()) {
-    const auto [pot, cell] = open.top();
-    open.pop();
-    if (done_[cell] || pot > potential_[cell]) continue;
-    done_[cell] = 1;
-    if (cell == target) break;  // calcNavFnDijkstra(atStart = true)
-    const int x = cell % nx_;
-    const int neighbours[4] = {x > 0 ? cell - 1 : -1, x < nx_ - 1 ? cell + 1 : -1,
-                               cell >= nx_ ? cell - nx_ : -1,
-                               cell + nx_ < static_cast<int>(n) ? cell + nx_ : -1};
-    for (int nb : neighbours) {
-      if (nb < 0 || done_[nb] || cost_[nb] >= kCostObs) continue;
-      const float p = updatedPotential(nb);
-      if (p < potential_[nb]) {
-        potential_[nb] = p;
-        open.push({p, nb});
-      }
+  // initCost(k, 0)
+  potential_[origin] = 0.0F;
+  push(cur_, origin + 1);
+  push(cur_, origin - 1);
+  push(cur_, origin - nx_);
+  push(cur_, origin + nx_);
+  const int cycles = std::max(nx_ * ny_ / 20, nx_ + ny_);
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    if (cur_.empty() && next_.empty()) break;
+    for (int c : cur_) pending_[c] = 0;
+    for (int c : cur_) updateCell(c);
+    std::swap(cur_, next_);
+    next_.clear();
+    if (cur_.empty()) {
+      threshold_ += kPriorityIncrement;
+      std::swap(cur_, over_);
+      over_.clear();
     }
+    if (potential_[target] < kPotHigh) break;
   }
 }
 

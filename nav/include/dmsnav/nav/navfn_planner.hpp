@@ -45,7 +45,8 @@ class NavfnPlanner {
  private:
   void setCosts(const Costmap2D& costmap, Cell robot);
   void propagate(Cell robot, Cell goal);
-  float updatedPotential(int n) const;
+  bool push(std::vector<int>& buffer, int n);
+  void updateCell(int n);
   std::optional<std::vector<Vec2>> tracePath(Cell from, Cell robot) const;
   Vec2 gradientAt(int n) const;
 
@@ -54,7 +55,12 @@ class NavfnPlanner {
   int ny_{0};
   std::vector<float> cost_;
   std::vector<float> potential_;
-  std::vector<uint8_t> done_;
+  // NavFn's priority blocks: the current one, the next one under the threshold, the overflow.
+  std::vector<uint8_t> pending_;
+  std::vector<int> cur_;
+  std::vector<int> next_;
+  std::vector<int> over_;
+  float threshold_{0.0F};
 };
 
 }  // namespace dmsnav::nav
