@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
+#include "dmsnav/core/random.hpp"
 #include "dmsnav/nav/critics/base_obstacle_critic.hpp"
 #include "dmsnav/nav/critics/map_grid_critic.hpp"
 #include "dmsnav/nav/critics/oscillation_critic.hpp"
@@ -200,6 +202,76 @@ TEST(MapGridCritic, DistancesRunStraightThroughWalls) {
   EXPECT_EQ(c.valueAt({40, 30}), std::abs(goal.x - 40));  // the wall cell has a distance too
   Trajectory2D through{{}, {{0, 0, 0}, {0.5, 0.0, 0}, {1.0, 0.0, 0}}};
   EXPECT_TRUE(c.score(through));  // legal for GoalDist; BaseObstacle would reject it
+}
+
+/// Humble's costmap_queue spread, literally: MapBasedQueue bins by Manhattan distance to the
+/// source (std::map of vectors, back() of the lowest bin first), CostmapQueue::enqueueCell
+/// claiming a cell when first queued, getNextCell queueing x-1, y-1, x+1, y+1, and
+/// MapGridCritic::propogateManhattanDistances writing |dx| + |dy| to the claiming source.
+std::vector<double> costmapQueueSpread(int sx, int sy, const std::vector<Cell>& seeds) {
+  struct Item {
+    int x, y, src_x, src_y;
+  };
+  std::map<int, std::vector<Item>> bins;
+  std::vector<uint8_t> seen(static_cast<std::size_t>(sx) * sy, 0);
+  std::vector<double> values(seen.size(), -1.0);
+  auto enqueue = [&](int x, int y, int src_x, int src_y) {
+    const std::size_t i = static_cast<std::size_t>(y) * sx + x;
+    if (seen[i]) return;
+    seen[i] = 1;
+    bins[std::abs(x - src_x) + std::abs(y - src_y)].push_back({x, y, src_x, src_y});
+  };
+  for (const Cell& c : seeds) enqueue(c.x, c.y, c.x, c.y);
+  while (!bins.empty()) {
+    auto lowest = bins.begin();
+    const Item it = lowest->second.back();
+    lowest->second.pop_back();
+    if (lowest->second.empty()) bins.erase(lowest);
+    if (it.x > 0) enqueue(it.x - 1, it.y, it.src_x, it.src_y);
+    if (it.y > 0) enqueue(it.x, it.y - 1, it.src_x, it.src_y);
+    if (it.x < sx - 1) enqueue(it.x + 1, it.y, it.src_x, it.src_y);
+    if (it.y < sy - 1) enqueue(it.x, it.y + 1, it.src_x, it.src_y);
+    values[static_cast<std::size_t>(it.y) * sx + it.x] =
+        std::abs(it.src_x - it.x) + std::abs(it.src_y - it.y);
+  }
+  return values;
+}
+
+TEST(MapGridCritic, PathGridEqualsCostmapQueueSpread) {
+  // The critic computes the grid as an L1 distance transform; it must equal Humble's queue
+  // spread cell for cell, for winding plans of every kind (seeded, so the test is fixed).
+  const Costmap2D m = freeCostmap();
+  Rng rng(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Pose2D> plan;
+    Pose2D p{rng.uniform(-1.4, 1.4), rng.uniform(-1.4, 1.4), 0.0};
+    const int n = 1 + static_cast<int>(rng.index(120));
+    double heading = rng.uniform(-kPi, kPi);
+    for (int i = 0; i < n; ++i) {
+      plan.push_back(p);
+      heading += rng.uniform(-0.6, 0.6);
+      p.x += 0.05 * std::cos(heading);
+      p.y += 0.05 * std::sin(heading);
+    }
+    MapGridCritic c(critic("PathDist"), MapGridCritic::Kind::kPathDist);
+    ASSERT_TRUE(c.prepare({&m, plan.front(), {}, plan.back(), &plan, {}, 1}));
+    std::vector<Cell> seeds;
+    for (const Pose2D& q : adjustPlanResolution(plan, m.resolution())) {
+      const auto cell = m.worldToMap(q.position());
+      if (cell) {
+        seeds.push_back(*cell);
+      } else if (!seeds.empty()) {
+        break;
+      }
+    }
+    const std::vector<double> reference = costmapQueueSpread(m.sizeX(), m.sizeY(), seeds);
+    for (int y = 0; y < m.sizeY(); ++y) {
+      for (int x = 0; x < m.sizeX(); ++x) {
+        ASSERT_EQ(c.valueAt({x, y}), reference[m.index(x, y)])
+            << "trial " << trial << " cell " << x << ", " << y;
+      }
+    }
+  }
 }
 
 TEST(MapGridCritic, GoalAlignMovesOnlyTheLastPoseTowardsTheGoal) {

@@ -59,29 +59,38 @@ void MapGridCritic::resetGrid() {
   const std::size_t n = static_cast<std::size_t>(costmap_->sizeX()) * costmap_->sizeY();
   unreachable_score_ = static_cast<double>(n) + 1.0;  // obstacle_score_ = n is never assigned
   values_.assign(n, unreachable_score_);
-  seen_.assign(n, 0);
-  const std::size_t bins = static_cast<std::size_t>(costmap_->sizeX() + costmap_->sizeY()) + 1;
-  if (bins_.size() < bins) bins_.resize(bins);
-  for (auto& b : bins_) b.clear();
-  lowest_bin_ = bins_.size();
-  queued_ = 0;
 }
 
 void MapGridCritic::propagate() {
-  // propagateManhattanDistances over CostmapQueue::getNextCell: MapBasedQueue hands out the
-  // back of the lowest non-empty bin; the neighbours are queued in the order x-1, y-1, x+1, y+1.
+  // costmap_queue::CostmapQueue (manhattan = true) with Humble's MapGridQueue, which accepts
+  // every cell, is a multi-source breadth-first spread in Manhattan order: a cell is claimed from
+  // a neighbour popped at distance k, so it gets k + 1, and every cell nearer to some target is
+  // claimed before it. Its value is therefore the Manhattan distance to the nearest target (ties
+  // only change which target claims it). That is the L1 distance transform, computed here in
+  // one forward and one backward raster pass (exact for the 4-neighbour metric);
+  // MapGridCritic.PathGridEqualsCostmapQueueSpread checks it against the queue itself.
   const int sx = costmap_->sizeX();
   const int sy = costmap_->sizeY();
-  while (queued_ > 0) {
-    while (bins_[lowest_bin_].empty()) ++lowest_bin_;
-    const QueuedCell it = bins_[lowest_bin_].back();
-    bins_[lowest_bin_].pop_back();
-    --queued_;
-    if (it.x > 0) enqueue(it.x - 1, it.y, it.sx, it.sy);
-    if (it.y > 0) enqueue(it.x, it.y - 1, it.sx, it.sy);
-    if (it.x < sx - 1) enqueue(it.x + 1, it.y, it.sx, it.sy);
-    if (it.y < sy - 1) enqueue(it.x, it.y + 1, it.sx, it.sy);
-    values_[costmap_->index(it.x, it.y)] = std::abs(it.sx - it.x) + std::abs(it.sy - it.y);
+  double* v = values_.data();
+  for (int y = 0; y < sy; ++y) {
+    double* row = v + static_cast<std::size_t>(y) * sx;
+    const double* below = y > 0 ? row - sx : nullptr;
+    for (int x = 0; x < sx; ++x) {
+      double best = row[x];
+      if (x > 0) best = std::min(best, row[x - 1] + 1.0);
+      if (below != nullptr) best = std::min(best, below[x] + 1.0);
+      row[x] = best;
+    }
+  }
+  for (int y = sy - 1; y >= 0; --y) {
+    double* row = v + static_cast<std::size_t>(y) * sx;
+    const double* above = y < sy - 1 ? row + sx : nullptr;
+    for (int x = sx - 1; x >= 0; --x) {
+      double best = row[x];
+      if (x < sx - 1) best = std::min(best, row[x + 1] + 1.0);
+      if (above != nullptr) best = std::min(best, above[x] + 1.0);
+      row[x] = best;
+    }
   }
 }
 
@@ -127,10 +136,7 @@ bool MapGridCritic::prepare(const CriticData& data) {
   for (const auto& p : adjusted) {
     const auto c = costmap_->worldToMap(p.position());
     if (c && costmap_->cost(c->x, c->y) != msg::kNoInformation) {
-      if (whole_path) {
-        values_[costmap_->index(c->x, c->y)] = 0.0;
-        enqueue(c->x, c->y, c->x, c->y);
-      }
+      if (whole_path) values_[costmap_->index(c->x, c->y)] = 0.0;
       last = c;
     } else if (last) {
       break;

@@ -1,14 +1,13 @@
 #pragma once
 /// dwb_critics::MapGridCritic and its four children (Humble). A grid over the local costmap
 /// holds, for every cell, the Manhattan distance in cells to the target cell it was reached from.
-/// The spread is costmap_queue::CostmapQueue with manhattan = true: cells are visited in order of
-/// Manhattan distance to their source, last-in first-out within one distance, and a cell is
-/// claimed when first queued. Humble's MapGridQueue::validCellToQueue accepts every cell, so the
-/// spread runs straight through obstacles: the grid is a pure distance field and obstacles are
-/// BaseObstacle's business. A cell is unreachable only when the critic had no target.
-/// PathDist and GoalDist have stop_on_failure: every pose is looked up, one off the grid or on an
-/// unreachable cell makes the trajectory illegal. PathAlign and GoalAlign do not: with
-/// aggregation "last" only the last pose is looked up.
+/// The spread is costmap_queue::CostmapQueue with manhattan = true, and Humble's
+/// MapGridQueue::validCellToQueue accepts every cell, so it runs straight through obstacles: the
+/// grid is the Manhattan distance to the nearest target (computed as an L1 distance transform,
+/// see propagate()) and obstacles are BaseObstacle's business. A cell is unreachable only when the
+/// critic had no target. PathDist and GoalDist have stop_on_failure: every pose is looked up, one
+/// off the grid or on an unreachable cell makes the trajectory illegal. PathAlign and GoalAlign do
+/// not: with aggregation "last" only the last pose is looked up.
 ///   PathDist:  targets are the plan's cells (nav_2d_utils::adjustPlanResolution) from the first
 ///              one on the costmap and not unknown to the first one that is not.
 ///   GoalDist:  the target is the last of those cells (the local goal).
@@ -43,18 +42,6 @@ class MapGridCritic : public TrajectoryCritic {
  private:
   void resetGrid();
   void propagate();
-  void enqueue(int x, int y, int sx, int sy) {
-    // CostmapQueue::enqueueCell: claimed when first queued, priority = Manhattan distance to
-    // the source (validCellToQueue accepts every cell in Humble).
-    const std::size_t idx = costmap_->index(x, y);
-    if (seen_[idx]) return;
-    seen_[idx] = 1;
-    const auto d =
-        static_cast<std::size_t>((x > sx ? x - sx : sx - x) + (y > sy ? y - sy : sy - y));
-    bins_[d].push_back({x, y, sx, sy});
-    if (d < lowest_bin_) lowest_bin_ = d;
-    ++queued_;
-  }
   std::optional<double> scorePose(const Pose2D& pose) const;
   enum class Aggregation { kLast, kSum, kProduct };
   Kind kind_;
@@ -68,16 +55,6 @@ class MapGridCritic : public TrajectoryCritic {
   const MapGridCritic* share_from_{nullptr};
   uint64_t prepared_cycle_{0};
   bool grid_ready_{false};
-  struct QueuedCell {
-    int x{0};
-    int y{0};
-    int sx{0};
-    int sy{0};
-  };
-  std::vector<std::vector<QueuedCell>> bins_;  ///< bucket queue by Manhattan distance (reused)
-  std::size_t lowest_bin_{0};
-  std::size_t queued_{0};
-  std::vector<uint8_t> seen_;
   double unreachable_score_{0.0};
 };
 
