@@ -143,13 +143,13 @@ std::vector<Pose2D> DwbController::velocitySamples(const Pose2D& current) const 
 Trajectory2D DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
                                                const Pose2D& cmd) const {
   Trajectory2D traj;
-  generateTrajectory(start, start_vel, cmd, traj, nullptr);
+  generateTrajectory(start, start_vel, cmd, traj, nullptr, false);
   return traj;
 }
 
-void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
+bool DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
                                        const Pose2D& cmd, Trajectory2D& traj,
-                                       const Costmap2D* costmap) const {
+                                       const Costmap2D* costmap, bool stop_at_obstacle) const {
   traj.velocity = cmd;
   traj.poses.clear();
   traj.cells.clear();
@@ -167,15 +167,19 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   traj.poses.reserve(static_cast<std::size_t>(steps) + 2);
   if (costmap != nullptr) traj.cells.reserve(static_cast<std::size_t>(steps) + 2);
   traj.all_on_grid = costmap != nullptr;
+  const uint8_t* costs = costmap != nullptr ? costmap->data().data() : nullptr;
+  // false: the pose is off the grid or on a lethal / inscribed / unknown cell, which
+  // BaseObstacle would reject (only checked when asked to stop there).
   auto push = [&](const Pose2D& p) {
     traj.poses.push_back(p);
-    if (costmap != nullptr) {
-      const long cell = costmap->worldToIndex(p.position());
-      traj.all_on_grid = traj.all_on_grid && cell >= 0;
-      traj.cells.push_back(cell);
-    }
+    if (costmap == nullptr) return true;
+    const long cell = costmap->worldToIndex(p.position());
+    traj.all_on_grid = traj.all_on_grid && cell >= 0;
+    traj.cells.push_back(cell);
+    return !stop_at_obstacle ||
+           (cell >= 0 && costs[static_cast<std::size_t>(cell)] < msg::kInscribedInflatedObstacle);
   };
-  push(start);
+  if (!push(start)) return false;
   Pose2D pose = start;
   Pose2D vel = start_vel;
   // Every sample of a cycle starts at the same pose: its heading's cos and sin are kept.
@@ -212,12 +216,13 @@ void DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
     const double next_c = c * turn_c - s * turn_s;
     s = s * turn_c + c * turn_s;
     c = next_c;
-    push(pose);
+    if (!push(pose)) return false;
   }
   // Nav2 appends the final pose a second time when include_last_point is set.
   if (params_.include_last_point) push(pose);
   traj.end_cos = c;
   traj.end_sin = s;
+  return true;
 }
 
 bool DwbController::transformPlan(const Costmap2D& costmap, const Pose2D& pose,
@@ -272,9 +277,20 @@ ControlResult DwbController::computeVelocityCommands(const Costmap2D& costmap, c
   const CriticData data{&costmap, pose, velocity, goal, &transformed_, now, ++cycle_};
   for (auto& c : critics_) c->prepare(data);
   double best_score = -1.0;
+  // A trajectory BaseObstacle rejects can never be the best, whichever critic would have
+  // stopped scoring it first (an earlier one rejecting it too, or short-circuiting it once worse
+  // than the best): its generation stops at the first such pose. Only the legal / illegal
+  // counts can differ from DWB's, by the short-circuited ones.
+  bool stop_at_obstacle = false;
+  for (const auto& c : critics_) {
+    stop_at_obstacle = stop_at_obstacle || (c->name() == "BaseObstacle" && c->scale() != 0.0);
+  }
   Trajectory2D traj;
   for (const Pose2D& twist : velocitySamples(velocity)) {
-    generateTrajectory(pose, velocity, twist, traj, &costmap);
+    if (!generateTrajectory(pose, velocity, twist, traj, &costmap, stop_at_obstacle)) {
+      ++result.illegal;  // "Trajectory Hits Obstacle." / "Trajectory Goes Off Grid."
+      continue;
+    }
     double total = 0.0;
     bool legal = true;
     for (auto& c : critics_) {

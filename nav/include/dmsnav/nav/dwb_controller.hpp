@@ -52,8 +52,10 @@ class DwbController {
   Trajectory2D generateTrajectory(const Pose2D& start, const Pose2D& start_vel,
                                   const Pose2D& cmd) const;
   /// The same into `out`, reusing its storage; with `costmap` the pose cells are filled too.
-  void generateTrajectory(const Pose2D& start, const Pose2D& start_vel, const Pose2D& cmd,
-                          Trajectory2D& out, const Costmap2D* costmap) const;
+  /// With `stop_at_obstacle`, generation stops (false) at the first pose off the grid or on a
+  /// lethal, inscribed or unknown cell.
+  bool generateTrajectory(const Pose2D& start, const Pose2D& start_vel, const Pose2D& cmd,
+                          Trajectory2D& out, const Costmap2D* costmap, bool stop_at_obstacle) const;
 
  private:
   bool transformPlan(const Costmap2D& costmap, const Pose2D& pose, const Pose2D& plan_to_local);
