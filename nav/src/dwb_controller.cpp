@@ -168,12 +168,26 @@ bool DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   if (costmap != nullptr) traj.cells.reserve(static_cast<std::size_t>(steps) + 2);
   traj.all_on_grid = costmap != nullptr;
   const uint8_t* costs = costmap != nullptr ? costmap->data().data() : nullptr;
+  // Locals rather than members: the stores into `traj` could alias them, which would make the
+  // compiler reload every one of them at every step.
+  const double ox = costmap != nullptr ? costmap->origin().x : 0.0;
+  const double oy = costmap != nullptr ? costmap->origin().y : 0.0;
+  const double inv_res = costmap != nullptr ? 1.0 / costmap->resolution() : 0.0;
+  const double size_x = costmap != nullptr ? costmap->sizeX() : 0.0;
+  const double size_y = costmap != nullptr ? costmap->sizeY() : 0.0;
+  const long row = costmap != nullptr ? costmap->sizeX() : 0;
   // false: the pose is off the grid or on a lethal / inscribed / unknown cell, which
-  // BaseObstacle would reject (only checked when asked to stop there).
+  // BaseObstacle would reject (only checked when asked to stop there). The cell is
+  // Costmap2D::worldToIndex's.
   auto push = [&](const Pose2D& p) {
     traj.poses.push_back(p);
-    if (costmap == nullptr) return true;
-    const long cell = costmap->worldToIndex(p.position());
+    if (costs == nullptr) return true;
+    const double fx = (p.x - ox) * inv_res;
+    const double fy = (p.y - oy) * inv_res;
+    long cell = -1;
+    if (fx >= 0.0 && fy >= 0.0 && fx < size_x && fy < size_y) {
+      cell = static_cast<long>(static_cast<int>(fy)) * row + static_cast<int>(fx);
+    }
     traj.all_on_grid = traj.all_on_grid && cell >= 0;
     traj.cells.push_back(cell);
     return !stop_at_obstacle ||
@@ -190,16 +204,20 @@ bool DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   }
   double c = start_cos_;
   double s = start_sin_;
+  const double acc_x = params_.acc_lim_x, decel_x = params_.decel_lim_x;
+  const double acc_y = params_.acc_lim_y, decel_y = params_.decel_lim_y;
+  const double acc_t = params_.acc_lim_theta, decel_t = params_.decel_lim_theta;
   // Once the velocity has reached the command, every step turns by the same angle: the heading's
   // cosine and sine then advance by one fixed rotation instead of two library calls per step.
+  // (projectVelocity leaves a velocity already at its target unchanged, so it is skipped then.)
   double step_turn = 0.0;
   double turn_c = 1.0;
   double turn_s = 0.0;
   for (int i = 0; i < steps; ++i) {
-    vel.x = projectVelocity(vel.x, params_.acc_lim_x, params_.decel_lim_x, dt, cmd.x);
-    vel.y = projectVelocity(vel.y, params_.acc_lim_y, params_.decel_lim_y, dt, cmd.y);
-    vel.theta =
-        projectVelocity(vel.theta, params_.acc_lim_theta, params_.decel_lim_theta, dt, cmd.theta);
+    if (vel.x != cmd.x) vel.x = projectVelocity(vel.x, acc_x, decel_x, dt, cmd.x);
+    if (vel.y != cmd.y) vel.y = projectVelocity(vel.y, acc_y, decel_y, dt, cmd.y);
+    if (vel.theta != cmd.theta)
+      vel.theta = projectVelocity(vel.theta, acc_t, decel_t, dt, cmd.theta);
     pose.x += (vel.x * c - vel.y * s) * dt;
     pose.y += (vel.x * s + vel.y * c) * dt;
     const double turn = vel.theta * dt;
