@@ -6,7 +6,10 @@ flavour=${1:-release}
 case "$flavour" in
   release)  args=(-DCMAKE_BUILD_TYPE=Release) ;;
   debug)    args=(-DCMAKE_BUILD_TYPE=Debug) ;;
-  sanitize) args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DDMSNAV_SANITIZE=ON -DDMSNAV_BENCHMARKS=OFF) ;;
+  # -O1 -g1 (line tables): ASan's usual setting; it builds in about half the time of -O2 -g and
+  # keeps file:line in every report.
+  sanitize) args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+                  -DDMSNAV_SANITIZE=ON -DDMSNAV_BENCHMARKS=OFF) ;;
   *) echo "build.sh: unknown flavour '$flavour' (release, debug, sanitize)" >&2; exit 2 ;;
 esac
 werror=OFF
