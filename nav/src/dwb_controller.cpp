@@ -168,26 +168,14 @@ bool DwbController::generateTrajectory(const Pose2D& start, const Pose2D& start_
   if (costmap != nullptr) traj.cells.reserve(static_cast<std::size_t>(steps) + 2);
   traj.all_on_grid = costmap != nullptr;
   const uint8_t* costs = costmap != nullptr ? costmap->data().data() : nullptr;
-  // Locals rather than members: the stores into `traj` could alias them, which would make the
-  // compiler reload every one of them at every step.
-  const double ox = costmap != nullptr ? costmap->origin().x : 0.0;
-  const double oy = costmap != nullptr ? costmap->origin().y : 0.0;
-  const double inv_res = costmap != nullptr ? 1.0 / costmap->resolution() : 0.0;
-  const double size_x = costmap != nullptr ? costmap->sizeX() : 0.0;
-  const double size_y = costmap != nullptr ? costmap->sizeY() : 0.0;
-  const long row = costmap != nullptr ? costmap->sizeX() : 0;
+  // A value copy of the lookup: the stores into `traj` could alias the costmap's members.
+  const CellIndexer indexer = costmap != nullptr ? costmap->indexer() : CellIndexer{};
   // false: the pose is off the grid or on a lethal / inscribed / unknown cell, which
-  // BaseObstacle would reject (only checked when asked to stop there). The cell is
-  // Costmap2D::worldToIndex's.
+  // BaseObstacle would reject (only checked when asked to stop there).
   auto push = [&](const Pose2D& p) {
     traj.poses.push_back(p);
     if (costs == nullptr) return true;
-    const double fx = (p.x - ox) * inv_res;
-    const double fy = (p.y - oy) * inv_res;
-    long cell = -1;
-    if (fx >= 0.0 && fy >= 0.0 && fx < size_x && fy < size_y) {
-      cell = static_cast<long>(static_cast<int>(fy)) * row + static_cast<int>(fx);
-    }
+    const long cell = indexer.index(p.position());
     traj.all_on_grid = traj.all_on_grid && cell >= 0;
     traj.cells.push_back(cell);
     return !stop_at_obstacle ||

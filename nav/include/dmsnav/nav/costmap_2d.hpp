@@ -18,6 +18,24 @@ struct Cell {
   bool operator==(const Cell&) const = default;
 };
 
+/// Costmap2D::worldToIndex by value: multiplies by the inverse resolution instead of dividing,
+/// which can differ from worldToMap only for a point within one rounding error of a cell border.
+struct CellIndexer {
+  double origin_x{0.0};
+  double origin_y{0.0};
+  double inv_resolution{0.0};
+  double size_x{0.0};
+  double size_y{0.0};
+  long row{0};
+  /// The row-major cell index of `world`, or -1 off the grid.
+  long index(Vec2 world) const {
+    const double fx = (world.x - origin_x) * inv_resolution;
+    const double fy = (world.y - origin_y) * inv_resolution;
+    if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= size_x || fy >= size_y) return -1;
+    return static_cast<long>(static_cast<int>(fy)) * row + static_cast<int>(fx);
+  }
+};
+
 class Costmap2D {
  public:
   Costmap2D() = default;
@@ -53,15 +71,18 @@ class Costmap2D {
     if (!inBounds(c)) return std::nullopt;
     return c;
   }
-  /// index(worldToMap(world)), or -1 off the grid: the DWB critics' per-pose lookup, done for
-  /// every pose of every sampled trajectory. It multiplies by the inverse resolution instead of
-  /// dividing, which can differ from worldToMap only for a point within one rounding error of a
-  /// cell border.
-  long worldToIndex(Vec2 world) const {
-    const double fx = (world.x - origin_.x) * inv_resolution_;
-    const double fy = (world.y - origin_.y) * inv_resolution_;
-    if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= size_x_ || fy >= size_y_) return -1;
-    return static_cast<long>(index(static_cast<int>(fx), static_cast<int>(fy)));
+  /// index(worldToMap(world)), or -1 off the grid: the DWB critics' per-pose lookup (see
+  /// CellIndexer).
+  long worldToIndex(Vec2 world) const { return indexer().index(world); }
+  /// A value copy of what worldToIndex reads, for loops whose stores could otherwise alias the
+  /// costmap's members (the compiler would then reload them at every step).
+  CellIndexer indexer() const {
+    return {origin_.x,
+            origin_.y,
+            inv_resolution_,
+            static_cast<double>(size_x_),
+            static_cast<double>(size_y_),
+            static_cast<long>(size_x_)};
   }
   /// The cell containing `world`, possibly outside the grid.
   Cell worldToMapNoBounds(Vec2 world) const;
