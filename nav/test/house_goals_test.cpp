@@ -45,16 +45,23 @@ struct Grid {
       open.pop();
       if (d >= clearance[i]) continue;
       clearance[i] = d;
-      const int x = i % w;
-      const int y = i / w;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx;
-          const int ny = y + dy;
-          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const double nd = std::hypot(nx - sx, ny - sy) * res;
-          if (nd < clearance[ny * w + nx]) open.push({nd, ny * w + nx, sx, sy});
-        }
+      forEachNeighbour(i, [&](int n, int, int) {
+        const double nd = std::hypot(n % w - sx, n / w - sy) * res;
+        if (nd < clearance[n]) open.push({nd, n, sx, sy});
+      });
+    }
+  }
+  /// Calls f(n, dx, dy) for each of the up to eight grid neighbours n of cell i.
+  template <typename F>
+  void forEachNeighbour(int i, F&& f) const {
+    const int x = i % w;
+    const int y = i / w;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx;
+        const int ny = y + dy;
+        if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+        f(ny * w + nx, dx, dy);
       }
     }
   }
@@ -73,22 +80,14 @@ struct Grid {
       open.pop();
       if (d > dist[i]) continue;
       if (i == to) return d;
-      const int x = i % w;
-      const int y = i / w;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx;
-          const int ny = y + dy;
-          if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-          const int n = ny * w + nx;
-          if (clearance[n] < radius) continue;
-          const double nd = d + std::hypot(dx, dy) * res;
-          if (nd < dist[n]) {
-            dist[n] = nd;
-            open.push({nd, n});
-          }
+      forEachNeighbour(i, [&](int n, int dx, int dy) {
+        if (clearance[n] < radius) return;
+        const double nd = d + std::hypot(dx, dy) * res;
+        if (nd < dist[n]) {
+          dist[n] = nd;
+          open.push({nd, n});
         }
-      }
+      });
     }
     return -1.0;
   }
