@@ -67,6 +67,14 @@ std::optional<std::string> checkMessage(const msg::PoseStamped& m) {
   return std::nullopt;
 }
 
+std::optional<std::string> checkMessage(const msg::PoseWithCovarianceStamped& m) {
+  if (!finite(m.pose.pose)) return "pose has NaN or inf";
+  for (double c : m.pose.covariance) {
+    if (!std::isfinite(c)) return "covariance has NaN or inf";
+  }
+  return std::nullopt;
+}
+
 std::optional<std::string> checkMessage(const msg::Path& m) {
   for (const auto& p : m.poses) {
     if (!finite(p.pose)) return "a path pose has NaN or inf";

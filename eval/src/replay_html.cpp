@@ -93,7 +93,7 @@ Json mapJson(const msg::OccupancyGrid& map) {
 }
 
 Json framesJson(const std::vector<const ReplayFrame*>& frames, std::size_t max_scan_points) {
-  std::vector<int64_t> t, x, y, theta, costmap;
+  std::vector<int64_t> t, x, y, theta, costmap, est_n, est_x, est_y, est_theta;
   PointStream scan(false), pedestrians(false), global_plan(true), local_plan(true), blobs(false);
   std::vector<int64_t> track_counts, track_values;
   for (const ReplayFrame* frame : frames) {
@@ -101,6 +101,12 @@ Json framesJson(const std::vector<const ReplayFrame*>& frames, std::size_t max_s
     x.push_back(centimetres(frame->robot.x));
     y.push_back(centimetres(frame->robot.y));
     theta.push_back(static_cast<int64_t>(std::llround(frame->robot.theta * 1000.0)));
+    est_n.push_back(frame->estimate ? 1 : 0);
+    if (frame->estimate) {
+      est_x.push_back(centimetres(frame->estimate->x));
+      est_y.push_back(centimetres(frame->estimate->y));
+      est_theta.push_back(static_cast<int64_t>(std::llround(frame->estimate->theta * 1000.0)));
+    }
     scan.add(thinned(frame->scan_points, max_scan_points), frame->robot.position());
     pedestrians.add(frame->pedestrians);
     global_plan.add(frame->global_plan);
@@ -119,6 +125,10 @@ Json framesJson(const std::vector<const ReplayFrame*>& frames, std::size_t max_s
               {"x", encodeIntStream(x)},
               {"y", encodeIntStream(y)},
               {"theta", encodeIntStream(theta)},
+              {"est", Json{{"n", encodeIntStream(est_n)},
+                           {"x", encodeIntStream(est_x)},
+                           {"y", encodeIntStream(est_y)},
+                           {"theta", encodeIntStream(est_theta)}}},
               {"scan", scan.json()},
               {"peds", pedestrians.json()},
               {"gplan", global_plan.json()},

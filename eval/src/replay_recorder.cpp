@@ -40,6 +40,13 @@ ReplayRecorder::ReplayRecorder(Bus& bus, const sim::Simulation& sim, double fram
     latest_odom_ = msg::toPose2D(odom.pose.pose);
     truth_at_odom_ = sim_.truth().pose;
   });
+  // amcl publishes its estimate while it handles a scan, before the next odometry tick: the
+  // latest odometry is within one tick (33 ms) of the scan's stamp.
+  bus_.subscribe<msg::PoseWithCovarianceStamped>(
+      "/amcl_pose", [this](const msg::PoseWithCovarianceStamped& pose) {
+        if (!latest_odom_) return;
+        estimated_map_to_odom_ = msg::toPose2D(pose.pose.pose).compose(latest_odom_->inverse());
+      });
 }
 
 std::optional<Pose2D> ReplayRecorder::trueMapToOdom() const {
@@ -62,6 +69,9 @@ void ReplayRecorder::recordFrame(Time now) {
   ReplayFrame frame;
   frame.t = now.seconds();
   frame.robot = truth.pose;
+  if (estimated_map_to_odom_ && latest_odom_) {
+    frame.estimate = estimated_map_to_odom_->compose(*latest_odom_);
+  }
   frame.scan_points = scan_points_;
   for (const auto& p : truth.pedestrians) frame.pedestrians.push_back(p.position);
   if (const auto* plan = bus_.latest<msg::Path>("/plan")) {

@@ -14,7 +14,7 @@ namespace dmsnav::eval {
 
 class ReplayRecorder {
  public:
-  /// Subscribes to /scan, /odom, /plan, /local_plan and the two costmaps.
+  /// Subscribes to /scan, /odom, /amcl_pose, /plan, /local_plan and the two costmaps.
   ReplayRecorder(Bus& bus, const sim::Simulation& sim, double frame_period_s);
   /// Called after every runner step; records a frame when one is due.
   void step(Time now);
@@ -34,6 +34,8 @@ class ReplayRecorder {
   std::vector<Vec2> scan_points_{};  ///< latest scan, map frame, placed with the true pose
   std::optional<Pose2D> latest_odom_{};
   std::optional<Pose2D> truth_at_odom_{};
+  /// map -> odom implied by the latest /amcl_pose and the odometry when it arrived.
+  std::optional<Pose2D> estimated_map_to_odom_{};
   std::optional<Time> last_local_{};
   std::optional<Time> last_global_{};
   std::vector<ReplayFrame> frames_{};

@@ -111,6 +111,16 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const Y = ints(D.frames.y).map(v => v / 100);
   const TH = ints(D.frames.theta).map(v => v / 1000);
   const robotAt = X.map((x, i) => [x, Y[i]]);
+  // The localization estimate per frame, or null (frames without one are not in the streams).
+  const estimate = [];
+  {
+    const n = ints(D.frames.est.n), ex = ints(D.frames.est.x), ey = ints(D.frames.est.y);
+    const eth = ints(D.frames.est.theta);
+    for (let f = 0, k = 0; f < count; f++) {
+      estimate.push(n[f] ? [ex[k] / 100, ey[k] / 100, eth[k] / 1000] : null);
+      if (n[f]) k++;
+    }
+  }
   const scan = pointLists(D.frames.scan, count, robotAt);
   const peds = pointLists(D.frames.peds, count, null);
   const gplan = pointLists(D.frames.gplan, count, null);
@@ -168,11 +178,11 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const layerNames = [...new Set(D.costmaps.map(c => c.layer))];
 
   const show = { map: true, trail: true, scan: true, peds: true, gplan: true, lplan: true,
-                 tracks: true, blobs: true, footprint: true };
+                 tracks: true, blobs: true, footprint: true, estimate: true };
   layerNames.forEach(name => { show["costmap:" + name] = name !== "global"; });
   const labels = { map: "map", trail: "trail", scan: "LIDAR", peds: "pedestrians",
                    gplan: "global plan", lplan: "local plan", tracks: "tracks", blobs: "blobs",
-                   footprint: "robot" };
+                   footprint: "robot", estimate: "estimated pose" };
   layerNames.forEach(name => { labels["costmap:" + name] = name + " costmap"; });
   const layersDiv = document.getElementById("layers");
   Object.keys(show).forEach(key => {
@@ -284,6 +294,15 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
       polygon(shape, "rgba(33,150,243,0.45)", "#0d47a1");
       polyline([[X[frame], Y[frame]], [X[frame] + 0.25 * c, Y[frame] + 0.25 * s]], "#0d47a1", 2);
     }
+    const est = estimate[frame];
+    if (show.estimate && est) {
+      const c = Math.cos(est[2]), s = Math.sin(est[2]);
+      const shape = footprint.map(p => [est[0] + c * p[0] - s * p[1], est[1] + s * p[0] + c * p[1]]);
+      ctx.setLineDash([4, 3]);
+      polygon(shape, null, "#e65100");
+      polyline([[est[0], est[1]], [est[0] + 0.25 * c, est[1] + 0.25 * s]], "#e65100", 1.5);
+      ctx.setLineDash([]);
+    }
     updateSide(t);
     drawStrip(t);
   }
@@ -340,8 +359,11 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
       b.className = "st-" + status.get(key);
       tr.appendChild(a); tr.appendChild(b); btTable.appendChild(tr);
     });
+    const est = estimate[frame];
+    const locError = est ? "  localization error " +
+      Math.hypot(est[0] - X[frame], est[1] - Y[frame]).toFixed(2) + " m" : "";
     document.getElementById("clock").textContent =
-      "t = " + t.toFixed(2) + " s / " + endTime.toFixed(2) + " s  (frame " + (frame + 1) + "/" + count + ")";
+      "t = " + t.toFixed(2) + " s / " + endTime.toFixed(2) + " s  (frame " + (frame + 1) + "/" + count + ")" + locError;
   }
 
   const scrub = document.getElementById("scrub");
@@ -398,7 +420,8 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   });
   strip.width = view.width;
   window.dmsnavReplay = { count: count, seek: seekFrame, frame: () => frame, play: setPlaying,
-                          robot: i => [X[i], Y[i], TH[i]], scan: i => scan[i],
+                          robot: i => [X[i], Y[i], TH[i]], estimate: i => estimate[i],
+                          scan: i => scan[i],
                           bounds: [map.ox, map.oy, map.ox + worldW, map.oy + worldH] };
   seekFrame(0);
 })();

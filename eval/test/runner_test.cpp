@@ -182,6 +182,37 @@ TEST(Runner, StdNavigatesToTheGoalAndReportsItsRecoveries) {
   EXPECT_FALSE(run.replay->costmaps.empty()) << "costmap snapshots are recorded";
 }
 
+TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
+  Scenario s = loadScenarioFile(kData / "room_nav.yaml");
+  s.localization = "amcl";
+  RunOptions options;
+  options.record_replay = true;
+  const EpisodeRun run = runEpisode(s, "std", 3, options);
+  ASSERT_TRUE(run.replay.has_value());
+  int with_estimate = 0;
+  double worst = 0.0;
+  for (const ReplayFrame& f : run.replay->frames) {
+    // amcl publishes after its first scans (5 Hz): every frame from then on has an estimate.
+    if (f.t >= 1.0) EXPECT_TRUE(f.estimate.has_value()) << f.t;
+    if (!f.estimate) continue;
+    ++with_estimate;
+    worst = std::max(worst, distance(f.estimate->position(), f.robot.position()));
+  }
+  EXPECT_GT(with_estimate, 10);
+  EXPECT_LT(worst, 0.5);
+  EXPECT_GT(worst, 0.0) << "the estimate is AMCL's, not the truth copied";
+}
+
+TEST(Runner, OdometryLocalizationRecordsNoEstimate) {
+  Scenario s = loadScenarioFile(kData / "room_nav.yaml");
+  s.localization = "odometry";
+  RunOptions options;
+  options.record_replay = true;
+  const EpisodeRun run = runEpisode(s, "std", 3, options);
+  ASSERT_TRUE(run.replay.has_value());
+  for (const ReplayFrame& f : run.replay->frames) EXPECT_FALSE(f.estimate.has_value());
+}
+
 TEST(Runner, AmclKeepsTheStdRobotOnTheGoalWhereOdometryDrifts) {
   // A 7 m house pair (seed from the house_goals suite): with odometry only, the navigator
   // "arrives" 0.76 m from the true goal (slip and yaw bias); AMCL corrects map -> odom from the

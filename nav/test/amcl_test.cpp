@@ -160,6 +160,50 @@ TEST(Amcl, CorrectsAWrongInitialPose) {
   EXPECT_LT(yawError(*h.amclPose(), h.truth()), 0.05);
 }
 
+TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheClusterCovariance) {
+  Harness h(AmclParams{}, 11, 0.0);
+  std::vector<msg::PoseWithCovarianceStamped> published;
+  h.bus().subscribe<msg::PoseWithCovarianceStamped>(
+      "/amcl_pose", [&](const msg::PoseWithCovarianceStamped& p) { published.push_back(p); });
+  for (int i = 0; i < 10; ++i) h.drive(kSpeed, kTurn, 1.0);
+  ASSERT_GE(published.size(), 5U);
+  const auto& last = published.back();
+  EXPECT_EQ(last.header.frame_id, "map");
+  const Pose2D pose = msg::toPose2D(last.pose.pose);
+  EXPECT_NEAR(pose.x, h.amcl().estimate()->x, 1e-12);
+  EXPECT_NEAR(pose.y, h.amcl().estimate()->y, 1e-12);
+  // The covariance is the cloud's spread (Nav2's default alphas keep it decimetres wide), and
+  // it is consistent with the estimate's true error.
+  const auto& cov = last.pose.covariance;
+  EXPECT_GT(cov[0], 1e-5);
+  EXPECT_LT(cov[0], 0.25);
+  EXPECT_GT(cov[7], 1e-5);
+  EXPECT_LT(cov[7], 0.25);
+  EXPECT_DOUBLE_EQ(cov[1], cov[6]);
+  EXPECT_GT(cov[35], 0.0);
+  EXPECT_LT(cov[35], 0.25);
+  EXPECT_LT(std::fabs(pose.x - h.truth().x), 3.0 * std::sqrt(cov[0]));
+  EXPECT_LT(std::fabs(pose.y - h.truth().y), 3.0 * std::sqrt(cov[7]));
+  EXPECT_EQ(cov[14], 0.0);  // z is not estimated
+  // Stamped with the scan it came from: not later than the bus clock, strictly increasing.
+  for (std::size_t i = 1; i < published.size(); ++i) {
+    EXPECT_LT(published[i - 1].header.stamp, published[i].header.stamp);
+  }
+  EXPECT_LE(last.header.stamp, h.bus().now());
+}
+
+TEST(AmclKld, ClusterCovarianceIsTheWeightedSecondMoment) {
+  // Two equally weighted particles 0.2 m apart in x, in one bin: var x = 0.1^2, var y = 0.
+  std::vector<AmclParticle> ps = {{{1.1, 1.2, 0.1}, 0.5}, {{1.3, 1.2, -0.1}, 0.5}};
+  const auto clusters = amcl::clusterParticles(ps);
+  ASSERT_EQ(clusters.size(), 1U);
+  EXPECT_NEAR(clusters[0].var_x, 0.01, 1e-12);
+  EXPECT_NEAR(clusters[0].var_y, 0.0, 1e-12);
+  EXPECT_NEAR(clusters[0].cov_xy, 0.0, 1e-12);
+  // Circular variance -2 ln |mean unit vector| = -2 ln cos(0.1).
+  EXPECT_NEAR(clusters[0].var_yaw, -2.0 * std::log(std::cos(0.1)), 1e-12);
+}
+
 TEST(Amcl, UpdatesOnlyAfterUpdateMinDOrA) {
   Harness h(AmclParams{}, 5, 0.0);
   h.drive(0.0, 0.0, 0.5);

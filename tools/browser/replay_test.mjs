@@ -52,6 +52,21 @@ try {
   const robot0 = await page.evaluate(() => window.dmsnavReplay.robot(0));
   check(Math.hypot(robot0[0] - start[0], robot0[1] - start[1]) < 0.05,
         `the robot starts at the start pose (${robot0.slice(0, 2).join(", ")})`);
+  // The std system localizes with AMCL: once it has published, the estimated pose is drawn and
+  // lies near the true one in a converged episode.
+  const est = await page.evaluate(() => {
+    const r = window.dmsnavReplay;
+    let frames = 0, worst = 0;
+    for (let i = 0; i < r.count; i++) {
+      const e = r.estimate(i), t = r.robot(i);
+      if (!e) continue;
+      frames++;
+      worst = Math.max(worst, Math.hypot(e[0] - t[0], e[1] - t[1]));
+    }
+    return [frames, worst];
+  });
+  check(est[0] > 0 && est[1] < 1.0,
+        `the estimated pose is recorded (${est[0]} frames, worst error ${est[1].toFixed(2)} m)`);
   const scanOk = await page.evaluate(() => {
     const r = window.dmsnavReplay, b = r.bounds;
     let points = 0, outside = 0;

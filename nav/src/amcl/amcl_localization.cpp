@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "amcl/kld_histogram.hpp"
 #include "amcl/laser_model.hpp"
 #include "amcl/likelihood_field.hpp"
 #include "amcl/motion_model.hpp"
@@ -26,7 +27,9 @@ amcl::FilterConfig filterConfig(const AmclParams& p) {
 }  // namespace
 
 AmclLocalization::AmclLocalization(const AmclParams& params, Bus& bus, uint64_t seed)
-    : params_(params), filter_(std::make_unique<amcl::ParticleFilter>(filterConfig(params), seed)) {
+    : params_(params),
+      bus_(bus),
+      filter_(std::make_unique<amcl::ParticleFilter>(filterConfig(params), seed)) {
   const std::string map_topic = topicName(params_.map_topic);
   bus.subscribe<msg::OccupancyGrid>(map_topic, [this](const msg::OccupancyGrid& m) { onMap(m); });
   if (const auto* map = bus.latest<msg::OccupancyGrid>(map_topic)) onMap(*map);
@@ -158,7 +161,25 @@ void AmclLocalization::processScan(const msg::LaserScan& scan, const Pose2D& odo
   if (const auto best = filter_->estimate()) {
     estimate_ = *best;
     map_to_odom_ = best->compose(odom_pose.inverse());
+    publishEstimate(scan.header.stamp);
   }
+}
+
+void AmclLocalization::publishEstimate(Time stamp) {
+  const int best = amcl::heaviestCluster(filter_->clusters());
+  if (best < 0) return;
+  const amcl::Cluster& c = filter_->clusters()[static_cast<std::size_t>(best)];
+  msg::PoseWithCovarianceStamped out;
+  out.header.stamp = stamp;
+  out.header.frame_id = "map";
+  out.pose.pose = msg::toPose(c.mean);
+  // Row-major 6x6 over (x, y, z, roll, pitch, yaw), as amcl_node fills it.
+  out.pose.covariance[0] = c.var_x;
+  out.pose.covariance[1] = c.cov_xy;
+  out.pose.covariance[6] = c.cov_xy;
+  out.pose.covariance[7] = c.var_y;
+  out.pose.covariance[35] = c.var_yaw;
+  bus_.publish("/amcl_pose", out);
 }
 
 Pose2D AmclLocalization::odomAt(Time stamp) const {

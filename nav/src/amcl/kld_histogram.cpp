@@ -1,5 +1,6 @@
 #include "amcl/kld_histogram.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -56,7 +57,7 @@ std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles
     ++cluster_count;
   }
   struct Sums {
-    double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0};
+    double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0}, xx{0.0}, xy{0.0}, yy{0.0};
     int n{0};
   };
   std::vector<Sums> sums(static_cast<std::size_t>(cluster_count));
@@ -67,6 +68,9 @@ std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles
     s.y += p.weight * p.pose.y;
     s.c += p.weight * std::cos(p.pose.theta);
     s.s += p.weight * std::sin(p.pose.theta);
+    s.xx += p.weight * p.pose.x * p.pose.x;
+    s.xy += p.weight * p.pose.x * p.pose.y;
+    s.yy += p.weight * p.pose.y * p.pose.y;
     ++s.n;
   }
   std::vector<Cluster> out;
@@ -75,7 +79,16 @@ std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles
     Cluster c;
     c.weight = s.w;
     c.count = s.n;
-    if (s.w > 0.0) c.mean = {s.x / s.w, s.y / s.w, std::atan2(s.s, s.c)};
+    if (s.w > 0.0) {
+      const double mx = s.x / s.w;
+      const double my = s.y / s.w;
+      c.mean = {mx, my, std::atan2(s.s, s.c)};
+      c.var_x = std::max(0.0, s.xx / s.w - mx * mx);
+      c.cov_xy = s.xy / s.w - mx * my;
+      c.var_y = std::max(0.0, s.yy / s.w - my * my);
+      const double r = std::hypot(s.c / s.w, s.s / s.w);
+      c.var_yaw = r > 0.0 ? -2.0 * std::log(std::min(r, 1.0)) : 0.0;
+    }
     out.push_back(c);
   }
   return out;

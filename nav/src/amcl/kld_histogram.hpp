@@ -33,6 +33,12 @@ struct Cluster {
   double weight{0.0};
   Pose2D mean{};
   int count{0};
+  /// pf_cluster_stats' covariance: x / y from the weighted second moments, yaw as the circular
+  /// variance -2 ln |mean unit vector|.
+  double var_x{0.0};
+  double cov_xy{0.0};
+  double var_y{0.0};
+  double var_yaw{0.0};
 };
 
 /// Connected components of the occupied bins, labelled in ascending bin order, with the

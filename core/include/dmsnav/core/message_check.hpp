@@ -17,6 +17,7 @@ std::optional<std::string> checkMessage(const msg::Imu& m);
 std::optional<std::string> checkMessage(const msg::Odometry& m);
 std::optional<std::string> checkMessage(const msg::Twist& m);
 std::optional<std::string> checkMessage(const msg::PoseStamped& m);
+std::optional<std::string> checkMessage(const msg::PoseWithCovarianceStamped& m);
 std::optional<std::string> checkMessage(const msg::Path& m);
 std::optional<std::string> checkMessage(const msg::BatteryState& m);
 std::optional<std::string> checkMessage(const msg::OccupancyGrid& m);

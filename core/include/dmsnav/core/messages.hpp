@@ -67,6 +67,13 @@ struct PoseWithCovariance {
   bool operator==(const PoseWithCovariance&) const = default;
 };
 
+/// geometry_msgs/PoseWithCovarianceStamped (amcl's /amcl_pose).
+struct PoseWithCovarianceStamped {
+  Header header{};
+  PoseWithCovariance pose{};
+  bool operator==(const PoseWithCovarianceStamped&) const = default;
+};
+
 struct TwistWithCovariance {
   Twist twist{};
   Covariance6 covariance{};

@@ -58,7 +58,10 @@ struct EpisodeResult {
 /// One recorded instant of an episode, downsampled for replays.
 struct ReplayFrame {
   double t{0.0};
-  Pose2D robot{};                   ///< ground truth
+  Pose2D robot{};  ///< ground truth
+  /// Where the stack believed the robot was (the latest /amcl_pose carried forward by odometry);
+  /// nothing without a localization estimate (odometry-only localization publishes none).
+  std::optional<Pose2D> estimate{};
   std::vector<Vec2> scan_points{};  ///< LIDAR hits in the map frame
   std::vector<Vec2> pedestrians{};  ///< ground truth centres
   std::vector<Vec2> global_plan{};  ///< map frame

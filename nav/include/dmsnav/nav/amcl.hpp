@@ -100,6 +100,8 @@ class LikelihoodField;
 class AmclLocalization : public Localization {
  public:
   /// Subscribes to the map, scan and initial-pose topics on `bus`; `seed` seeds all sampling.
+  /// Publishes every new estimate on `/amcl_pose` (map frame, stamped with its scan's time,
+  /// with the heaviest cluster's covariance), as nav2_amcl does.
   AmclLocalization(const AmclParams& params, Bus& bus, uint64_t seed);
   ~AmclLocalization() override;
   AmclLocalization(const AmclLocalization&) = delete;
@@ -136,7 +138,10 @@ class AmclLocalization : public Localization {
   /// Odometry pose at `stamp`, interpolated in the history (clamped at its ends).
   Pose2D odomAt(Time stamp) const;
 
+  void publishEstimate(Time stamp);
+
   AmclParams params_;
+  Bus& bus_;
   std::unique_ptr<amcl::ParticleFilter> filter_;
   std::unique_ptr<amcl::LikelihoodField> field_;
   RingBuffer<OdomSample> odom_history_{90};  ///< 3 s at 30 Hz
