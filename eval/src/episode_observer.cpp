@@ -14,12 +14,27 @@ EpisodeObserver::EpisodeObserver(Bus& bus, const sim::Simulation& sim,
     // A message the bus refused is part of the record (SPEC 14: a defined, logged handling).
     facts_.events.push_back(Event{r.stamp, "rejected", {{"topic", r.topic}, {"reason", r.reason}}});
   });
+  // amcl publishes while it handles a scan, at most one odometry tick after the scan's stamp:
+  // the truth of that moment is what the estimate is compared with.
+  bus_.subscribe<msg::PoseWithCovarianceStamped>(
+      "/amcl_pose", [this](const msg::PoseWithCovarianceStamped& p) {
+        const Vec2 estimate{p.pose.pose.position.x, p.pose.pose.position.y};
+        const double error = distance(estimate, sim_.truth().pose.position());
+        localization_error_sum_ += error;
+        localization_error_max_ = std::max(localization_error_max_, error);
+        ++localization_estimates_;
+      });
   facts_.has_goal = goal_.has_value();
   if (goal_) {
     facts_.start_goal_distance = distance(sim_.truth().pose.position(), goal_->position());
     facts_.min_goal_distance = facts_.start_goal_distance;
   }
   facts_.min_battery = sim_.truth().battery_percentage;
+}
+
+std::optional<std::pair<double, double>> EpisodeObserver::localizationError() const {
+  if (localization_estimates_ == 0) return std::nullopt;
+  return std::make_pair(localization_error_sum_ / localization_estimates_, localization_error_max_);
 }
 
 void EpisodeObserver::onEvent(const Event& event) {

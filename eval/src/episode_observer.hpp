@@ -23,6 +23,9 @@ class EpisodeObserver {
   bool errorStateDeclared() const { return error_state_; }
   /// Battery level, lowest so far (%).
   double minBattery() const { return facts_.min_battery; }
+  /// Mean and largest distance between the /amcl_pose estimates and the true pose (m), or
+  /// nothing when no estimate was published.
+  std::optional<std::pair<double, double>> localizationError() const;
 
  private:
   void onEvent(const Event& event);
@@ -33,6 +36,9 @@ class EpisodeObserver {
   std::optional<Pose2D> goal_;
   EpisodeFacts facts_{};
   std::optional<Time> planner_fault_{};
+  double localization_error_sum_{0.0};
+  double localization_error_max_{0.0};
+  int localization_estimates_{0};
   bool error_state_{false};
 };
 

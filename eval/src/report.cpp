@@ -117,10 +117,12 @@ void writeCells(std::ostream& out, const CampaignSummary& summary) {
       << "Rates with 95% Wilson intervals. Time to goal over episodes that reached it (mean ± "
          "sd); path ratio = path length / shortest collision-free path, over successes; "
          "pedestrian distance from the footprint, smallest over all episodes / mean of the "
-         "per-episode minima.\n\n"
+         "per-episode minima; localization error = distance from each AMCL estimate to the "
+         "true pose, mean of the per-episode means / largest.\n\n"
       << "| scenario | system | runs | success | wait | collision | timeout | aborted | "
-         "error_state | failed | error | time to goal s | path ratio | min ped dist m |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "error_state | failed | error | time to goal s | path ratio | min ped dist m | "
+         "localization error m |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CellSummary& cell : summary.cells) {
     out << "| " << cell.cell.scenario << " | " << cell.cell.system << " | " << cell.episodes;
     if (cell.episodes != cell.cell.runs) out << " of " << cell.cell.runs;
@@ -137,6 +139,13 @@ void writeCells(std::ostream& out, const CampaignSummary& summary) {
     if (cell.min_pedestrian_distance) {
       out << fixed(*cell.min_pedestrian_distance, 2) << " / "
           << fixed(cell.episode_min_pedestrian_distance->mean, 2);
+    } else {
+      out << "–";
+    }
+    out << " | ";
+    if (cell.localization_error && cell.max_localization_error) {
+      out << fixed(cell.localization_error->mean, 2) << " / "
+          << fixed(*cell.max_localization_error, 2);
     } else {
       out << "–";
     }

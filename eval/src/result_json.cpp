@@ -49,6 +49,8 @@ ordered_json metricsJson(const EpisodeMetrics& m) {
   out["supervisor_events"] = m.supervisor_events;
   out["shortest_path_length"] = optionalNumber(m.shortest_path_length);
   out["final_goal_distance"] = optionalNumber(m.final_goal_distance);
+  out["localization_error_mean"] = optionalNumber(m.localization_error_mean);
+  out["localization_error_max"] = optionalNumber(m.localization_error_max);
   return out;
 }
 
@@ -153,6 +155,8 @@ EpisodeMetrics metricsFromJson(const json& m) {
   if (m.contains("supervisor_events")) out.supervisor_events = intAt(m, "supervisor_events", p);
   out.shortest_path_length = optionalAt(m, "shortest_path_length", p);
   out.final_goal_distance = optionalAt(m, "final_goal_distance", p);
+  out.localization_error_mean = optionalAt(m, "localization_error_mean", p);
+  out.localization_error_max = optionalAt(m, "localization_error_max", p);
   return out;
 }
 

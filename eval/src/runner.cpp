@@ -95,7 +95,8 @@ std::optional<EndReason> checkEnd(const std::string& system, const EpisodeSystem
 
 EpisodeMetrics metricsOf(const Scenario& scenario, const sim::Simulation& sim,
                          const EpisodeSystem& sys, const Progress& progress,
-                         const EpisodePoses& poses, const std::vector<Event>& events) {
+                         const EpisodePoses& poses, const std::vector<Event>& events,
+                         const EpisodeObserver& observer) {
   const sim::GroundTruth& truth = sim.truth();
   EpisodeMetrics m;
   m.time_to_goal = progress.goal_time;
@@ -111,6 +112,10 @@ EpisodeMetrics metricsOf(const Scenario& scenario, const sim::Simulation& sim,
   }
   m.battery_end = truth.battery_percentage;
   m.sim_time = progress.end.seconds();
+  if (const auto error = observer.localizationError()) {
+    m.localization_error_mean = error->first;
+    m.localization_error_max = error->second;
+  }
   if (poses.goal) {
     m.final_goal_distance = distance(truth.pose.position(), poses.goal->position());
     std::vector<Polygon> objects;
@@ -204,7 +209,7 @@ EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint6
   result.outcome =
       decideOutcome(progress.reason, reach_goal_expected, progress.goal_reached, all_held);
   result.events = facts.events;
-  result.metrics = metricsOf(scenario, sim, *sys, progress, poses, result.events);
+  result.metrics = metricsOf(scenario, sim, *sys, progress, poses, result.events, observer);
   result.trajectory_hash = sim.trajectoryHash();
   if (recorder) {
     run.replay = replayHeader(scenario, system, seed, sim, poses);

@@ -31,7 +31,7 @@ std::optional<MeanSd> meanSd(const std::vector<double>& values) {
 }
 
 struct CellValues {
-  std::vector<double> time_to_goal, path_ratio, ped_distance;
+  std::vector<double> time_to_goal, path_ratio, ped_distance, localization_mean, localization_max;
 };
 
 void accumulate(CellSummary& cell, CellValues& values, const EpisodeResult& result) {
@@ -45,6 +45,8 @@ void accumulate(CellSummary& cell, CellValues& values, const EpisodeResult& resu
     values.path_ratio.push_back(m.path_length / *m.shortest_path_length);
   }
   if (m.min_pedestrian_distance) values.ped_distance.push_back(*m.min_pedestrian_distance);
+  if (m.localization_error_mean) values.localization_mean.push_back(*m.localization_error_mean);
+  if (m.localization_error_max) values.localization_max.push_back(*m.localization_error_max);
 }
 
 nlohmann::ordered_json intervalJson(const std::optional<Interval>& interval) {
@@ -80,6 +82,10 @@ nlohmann::ordered_json cellJson(const CellSummary& cell) {
                                         ? nlohmann::ordered_json(*cell.min_pedestrian_distance)
                                         : nlohmann::ordered_json(nullptr);
   json["mean_min_pedestrian_distance"] = meanJson(cell.episode_min_pedestrian_distance);
+  json["mean_localization_error"] = meanJson(cell.localization_error);
+  json["max_localization_error"] = cell.max_localization_error
+                                       ? nlohmann::ordered_json(*cell.max_localization_error)
+                                       : nlohmann::ordered_json(nullptr);
   json["planned_runs"] = cell.cell.runs;
   return json;
 }
@@ -146,6 +152,11 @@ CampaignSummary summarize(const CampaignPlan& plan, const std::vector<EpisodeRes
     cell.time_to_goal = meanSd(values[c].time_to_goal);
     cell.path_length_ratio = meanSd(values[c].path_ratio);
     cell.episode_min_pedestrian_distance = meanSd(values[c].ped_distance);
+    cell.localization_error = meanSd(values[c].localization_mean);
+    if (!values[c].localization_max.empty()) {
+      cell.max_localization_error =
+          *std::max_element(values[c].localization_max.begin(), values[c].localization_max.end());
+    }
     if (!values[c].ped_distance.empty()) {
       cell.min_pedestrian_distance =
           *std::min_element(values[c].ped_distance.begin(), values[c].ped_distance.end());

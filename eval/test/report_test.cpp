@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dmsnav/eval/summary.hpp"
 #include "support/fake_campaign.hpp"
 
 namespace dmsnav::eval {
@@ -82,6 +83,25 @@ TEST(Report, CellsShowTimePathRatioAndPedestrianDistance) {
   EXPECT_DOUBLE_EQ(cell.path_length_ratio->mean, 1.25);
   EXPECT_EQ(cell.time_to_goal->n, 16);
   EXPECT_NE(renderReport(summary, {}).find("1.25 ± 0.00"), std::string::npos);
+}
+
+TEST(Report, CellsShowTheLocalizationErrorWhenEpisodesHadAnEstimate) {
+  const CampaignPlan plan = table9Plan();
+  std::vector<EpisodeResult> results = table9Results(plan);
+  const std::string without = renderReport(summarize(plan, canonicalResults(plan, results)), {});
+  // No estimate: the row ends with a dash in the localization column.
+  EXPECT_NE(without.find("| 0.00 / 0.16 | – |\n"), std::string::npos) << without;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    results[i].metrics.localization_error_mean = i < 5 ? 0.1 : 0.05;
+    results[i].metrics.localization_error_max = i == 3 ? 1.5 : 0.2;
+  }
+  const CampaignSummary summary = summarize(plan, canonicalResults(plan, results));
+  ASSERT_TRUE(summary.cells[0].localization_error && summary.cells[0].max_localization_error);
+  EXPECT_NEAR(summary.cells[0].localization_error->mean, (5 * 0.1 + 20 * 0.05) / 25, 1e-12);
+  EXPECT_DOUBLE_EQ(*summary.cells[0].max_localization_error, 1.5);
+  EXPECT_NE(renderReport(summary, {}).find("| 0.06 / 1.50 |"), std::string::npos);
+  const auto json = summaryToJson(summary, 0.0);
+  EXPECT_DOUBLE_EQ(json["cells"][0]["max_localization_error"].get<double>(), 1.5);
 }
 
 TEST(Report, ReportsAnIncompleteCampaign) {

@@ -25,6 +25,8 @@ EpisodeResult sample() {
   r.metrics.sim_time = 35.2;
   r.metrics.wall_time = 0.031;
   r.metrics.shortest_path_length = 8.0;
+  r.metrics.localization_error_mean = 0.0625;
+  r.metrics.localization_error_max = 0.25;
   r.events.push_back(Event{Time::fromSeconds(5.1),
                            "fault",
                            {{"target", std::string("lidar")},
@@ -59,6 +61,20 @@ TEST(ResultJson, KeysComeInTheOrderOfSpec11_1) {
   EXPECT_NE(text.find("\"trajectory_hash\":\"0123456789abcdef\""), std::string::npos);
 }
 
+TEST(ResultJson, LocalizationErrorIsNullWithoutAnEstimateAndOptionalOnInput) {
+  EpisodeResult r = sample();
+  r.metrics.localization_error_mean.reset();
+  r.metrics.localization_error_max.reset();
+  auto j = toJson(r);
+  EXPECT_TRUE(j["metrics"]["localization_error_mean"].is_null());
+  EXPECT_TRUE(j["metrics"]["localization_error_max"].is_null());
+  // Results written before the field existed still read.
+  j["metrics"].erase("localization_error_mean");
+  j["metrics"].erase("localization_error_max");
+  const EpisodeResult back = episodeFromJson(j);
+  EXPECT_FALSE(back.metrics.localization_error_mean.has_value());
+}
+
 TEST(ResultJson, TimeToGoalIsNullWhenNotReached) {
   EpisodeResult r = sample();
   r.metrics.time_to_goal.reset();
@@ -79,6 +95,8 @@ TEST(ResultJson, RoundTripsExactly) {
   EXPECT_EQ(back.events[0].text("target"), "lidar");
   EXPECT_EQ(back.expectations[2].first, "restarted:lidar");
   EXPECT_EQ(back.metrics.recoveries.at("drive_on_heading"), 2);
+  EXPECT_EQ(back.metrics.localization_error_mean, 0.0625);
+  EXPECT_EQ(back.metrics.localization_error_max, 0.25);
   EXPECT_EQ(back.start, (Pose2D{1.0, 2.5, 0.0}));
   ASSERT_TRUE(back.goal.has_value());
   EXPECT_DOUBLE_EQ(back.goal->theta, 0.25);

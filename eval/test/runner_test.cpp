@@ -199,6 +199,12 @@ TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
     worst = std::max(worst, distance(f.estimate->position(), f.robot.position()));
   }
   EXPECT_GT(with_estimate, 10);
+  // The episode metric compares every /amcl_pose with the truth of its moment.
+  const EpisodeMetrics& m = run.result.metrics;
+  ASSERT_TRUE(m.localization_error_mean && m.localization_error_max);
+  EXPECT_GT(*m.localization_error_mean, 0.0);
+  EXPECT_LE(*m.localization_error_mean, *m.localization_error_max);
+  EXPECT_LT(*m.localization_error_max, 0.5);
   EXPECT_LT(worst, 0.5);
   EXPECT_GT(worst, 0.0) << "the estimate is AMCL's, not the truth copied";
 }
@@ -211,6 +217,8 @@ TEST(Runner, OdometryLocalizationRecordsNoEstimate) {
   const EpisodeRun run = runEpisode(s, "std", 3, options);
   ASSERT_TRUE(run.replay.has_value());
   for (const ReplayFrame& f : run.replay->frames) EXPECT_FALSE(f.estimate.has_value());
+  EXPECT_FALSE(run.result.metrics.localization_error_mean.has_value());
+  EXPECT_FALSE(run.result.metrics.localization_error_max.has_value());
 }
 
 TEST(Runner, AmclKeepsTheStdRobotOnTheGoalWhereOdometryDrifts) {

@@ -35,6 +35,8 @@ struct CellSummary {
   std::optional<MeanSd> path_length_ratio{};  ///< path_length / shortest_path_length, successes
   std::optional<double> min_pedestrian_distance{};          ///< m, the smallest over episodes
   std::optional<MeanSd> episode_min_pedestrian_distance{};  ///< m, per-episode minima
+  std::optional<MeanSd> localization_error{};               ///< m, per-episode mean estimate errors
+  std::optional<double> max_localization_error{};           ///< m, the largest over episodes
 
   int count(Outcome outcome) const;
   double rate(Outcome outcome) const;  ///< 0 when the cell has no episodes
