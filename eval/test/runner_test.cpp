@@ -182,12 +182,17 @@ TEST(Runner, StdNavigatesToTheGoalAndReportsItsRecoveries) {
   EXPECT_FALSE(run.replay->costmaps.empty()) << "costmap snapshots are recorded";
 }
 
-TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
+/// room_nav with std, seed 3, the given localization, replay recorded.
+EpisodeRun roomNavWithReplay(const std::string& localization) {
   Scenario s = loadScenarioFile(kData / "room_nav.yaml");
-  s.localization = "amcl";
+  s.localization = localization;
   RunOptions options;
   options.record_replay = true;
-  const EpisodeRun run = runEpisode(s, "std", 3, options);
+  return runEpisode(s, "std", 3, options);
+}
+
+TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
+  const EpisodeRun run = roomNavWithReplay("amcl");
   ASSERT_TRUE(run.replay.has_value());
   int with_estimate = 0;
   double worst = 0.0;
@@ -210,11 +215,7 @@ TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
 }
 
 TEST(Runner, OdometryLocalizationRecordsNoEstimate) {
-  Scenario s = loadScenarioFile(kData / "room_nav.yaml");
-  s.localization = "odometry";
-  RunOptions options;
-  options.record_replay = true;
-  const EpisodeRun run = runEpisode(s, "std", 3, options);
+  const EpisodeRun run = roomNavWithReplay("odometry");
   ASSERT_TRUE(run.replay.has_value());
   for (const ReplayFrame& f : run.replay->frames) EXPECT_FALSE(f.estimate.has_value());
   EXPECT_FALSE(run.result.metrics.localization_error_mean.has_value());
