@@ -81,6 +81,25 @@ TEST(ObstacleLayer, RayTracingClearsOldObstacles) {
   EXPECT_EQ(f.costAt(4.5, 2.5), msg::kLethalObstacle);
 }
 
+TEST(ObstacleLayer, ARayLeavingTheGridClearsUpToItsEdge) {
+  // Robot near the east edge of the 5 x 5 m grid: an obstacle 0.6 m ahead is marked, then the
+  // return moves 2.8 m ahead, off the grid; the ray still clears the old cell on its way out.
+  Fixture f;
+  f.bus.setNow(Time::fromSeconds(0.1));
+  f.setPose({4.0, 2.5, 0.0});
+  auto r = ranges(8, std::numeric_limits<float>::infinity());
+  r[0] = 0.6F;
+  f.bus.publish("/scan", makeScan(f.bus.now(), r));
+  f.layer->updateBounds({4.0, 2.5, 0.0}, {});
+  ASSERT_EQ(f.costNear(4.6, 2.5), msg::kLethalObstacle);
+  r[0] = 2.8F;
+  f.bus.setNow(Time::fromSeconds(0.2));
+  f.setPose({4.0, 2.5, 0.0});
+  f.bus.publish("/scan", makeScan(f.bus.now(), r));
+  f.layer->updateBounds({4.0, 2.5, 0.0}, {});
+  EXPECT_EQ(f.costNear(4.6, 2.5), msg::kFreeSpace);
+}
+
 TEST(ObstacleLayer, NanAndInfRangesAreNoReturn) {
   Fixture f;
   f.bus.publish("/scan",

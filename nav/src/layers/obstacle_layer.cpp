@@ -131,11 +131,14 @@ void ObstacleLayer::raytrace(const Observation& obs, const ObservationSourcePara
     const double min_sq = src.raytrace_min_range * src.raytrace_min_range;
     forEachLineCell(*origin_cell, end_cell, [&](int x, int y) {
       // Nav2 clears up to, not including, the cell of the return itself.
-      if (!truncated && x == end_cell.x && y == end_cell.y) return;
-      if (!grid_.inBounds({x, y})) return;
-      const Vec2 c = grid_.mapToWorld({x, y});
-      if ((c - obs.origin).squaredNorm() < min_sq) return;
+      if (!truncated && x == end_cell.x && y == end_cell.y) return true;
+      // The ray starts on the grid: once off it, it never comes back (the grid is convex).
+      if (!grid_.inBounds({x, y})) return false;
+      if (min_sq > 0.0 && (grid_.mapToWorld({x, y}) - obs.origin).squaredNorm() < min_sq) {
+        return true;
+      }
       grid_.setCost(x, y, msg::kFreeSpace);
+      return true;
     });
     bounds.touch(end.x, end.y);
   };

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "dmsnav/core/geometry.hpp"
 #include "dmsnav/nav/costmap_2d.hpp"
@@ -17,7 +18,8 @@ Polygon padFootprint(const Polygon& footprint, double padding);
 /// Parses Nav2's footprint string "[[x, y], [x, y], ...]" (at least 3 points); nothing on error.
 std::optional<Polygon> parseFootprint(const std::string& text);
 
-/// Calls `visit(x, y)` for every cell of the Bresenham line from `a` to `b`, both included.
+/// Calls `visit(x, y)` for every cell of the Bresenham line from `a` to `b`, both included. A
+/// visitor that returns bool stops the walk by returning false.
 template <typename Visit>
 void forEachLineCell(Cell a, Cell b, Visit&& visit) {
   int dx = b.x - a.x;
@@ -30,7 +32,11 @@ void forEachLineCell(Cell a, Cell b, Visit&& visit) {
   int y = a.y;
   int err = dx - dy;
   while (true) {
-    visit(x, y);
+    if constexpr (std::is_same_v<std::invoke_result_t<Visit&, int, int>, bool>) {
+      if (!visit(x, y)) break;
+    } else {
+      visit(x, y);
+    }
     if (x == b.x && y == b.y) break;
     const int e2 = 2 * err;
     if (e2 > -dy) {
