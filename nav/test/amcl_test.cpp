@@ -160,7 +160,7 @@ TEST(Amcl, CorrectsAWrongInitialPose) {
   EXPECT_LT(yawError(*h.amclPose(), h.truth()), 0.05);
 }
 
-TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheClusterCovariance) {
+TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheFilterCovariance) {
   Harness h(AmclParams{}, 11, 0.0);
   std::vector<msg::PoseWithCovarianceStamped> published;
   h.bus().subscribe<msg::PoseWithCovarianceStamped>(
@@ -172,9 +172,13 @@ TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheClusterCovariance) {
   const Pose2D pose = msg::toPose2D(last.pose.pose);
   EXPECT_NEAR(pose.x, h.amcl().estimate()->x, 1e-12);
   EXPECT_NEAR(pose.y, h.amcl().estimate()->y, 1e-12);
-  // The covariance is the cloud's spread (Nav2's default alphas keep it decimetres wide), and
-  // it is consistent with the estimate's true error.
+  // The covariance is the whole cloud's spread (Nav2's default alphas keep it decimetres wide),
+  // and it is consistent with the estimate's true error.
   const auto& cov = last.pose.covariance;
+  const amcl::Cluster cloud = amcl::setStatistics(h.amcl().particles());
+  EXPECT_DOUBLE_EQ(cov[0], cloud.var_x);
+  EXPECT_DOUBLE_EQ(cov[7], cloud.var_y);
+  EXPECT_DOUBLE_EQ(cov[35], cloud.var_yaw);
   EXPECT_GT(cov[0], 1e-5);
   EXPECT_LT(cov[0], 0.25);
   EXPECT_GT(cov[7], 1e-5);
@@ -190,6 +194,23 @@ TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheClusterCovariance) {
     EXPECT_LT(published[i - 1].header.stamp, published[i].header.stamp);
   }
   EXPECT_LE(last.header.stamp, h.bus().now());
+}
+
+TEST(AmclKld, SetCovarianceSpansEveryClusterAsAmclPublishesIt) {
+  // A cloud split in two 2 m apart: the heaviest cluster is tight, the filter's covariance (what
+  // amcl puts on /amcl_pose) is wide: var x = (0.7 * 0.3) * 2^2 = 0.84.
+  std::vector<AmclParticle> ps = {
+      {{1.0, 1.0, 0.0}, 0.35}, {{1.0, 1.0, 0.0}, 0.35}, {{3.0, 1.0, 0.0}, 0.3}};
+  const auto clusters = amcl::clusterParticles(ps);
+  ASSERT_EQ(clusters.size(), 2U);
+  const auto& best = clusters[static_cast<std::size_t>(amcl::heaviestCluster(clusters))];
+  EXPECT_NEAR(best.var_x, 0.0, 1e-12);
+  const amcl::Cluster set = amcl::setStatistics(ps);
+  EXPECT_NEAR(set.weight, 1.0, 1e-12);
+  EXPECT_EQ(set.count, 3);
+  EXPECT_NEAR(set.mean.x, 1.6, 1e-12);
+  EXPECT_NEAR(set.var_x, 0.84, 1e-12);
+  EXPECT_NEAR(set.var_y, 0.0, 1e-12);
 }
 
 TEST(AmclKld, ClusterCovarianceIsTheWeightedSecondMoment) {
@@ -358,6 +379,17 @@ TEST(Amcl, AllBeamsWithoutReturnKeepUniformWeights) {
   const amcl::BeamSet beams = amcl::selectBeams(s, AmclParams{});
   EXPECT_TRUE(beams.range.empty());
   EXPECT_EQ(beams.evaluated, 60);
+  // The weight update then multiplies every particle by the same p = 1, wherever it is: the
+  // weights stay as they were (uniform stays uniform).
+  const AmclParams params;
+  const amcl::LikelihoodField field(room(), params.laser_likelihood_max_dist, params.sigma_hit);
+  std::vector<AmclParticle> ps = {{{1.0, 1.0, 0.0}, 0.25},
+                                  {{4.0, 3.0, 1.0}, 0.25},
+                                  {{6.5, 1.3, -2.0}, 0.25},    // inside a box
+                                  {{20.0, 20.0, 0.0}, 0.25}};  // off the map
+  const double total = amcl::applyLikelihoodField(beams, field, params, ps);
+  EXPECT_DOUBLE_EQ(total, 1.0);
+  for (const auto& p : ps) EXPECT_DOUBLE_EQ(p.weight, 0.25);
 }
 
 TEST(Amcl, SubsamplesMaxBeamsEvenlyAsAmcl) {

@@ -161,18 +161,18 @@ void AmclLocalization::processScan(const msg::LaserScan& scan, const Pose2D& odo
   if (const auto best = filter_->estimate()) {
     estimate_ = *best;
     map_to_odom_ = best->compose(odom_pose.inverse());
-    publishEstimate(scan.header.stamp);
+    publishEstimate(*best, scan.header.stamp);
   }
 }
 
-void AmclLocalization::publishEstimate(Time stamp) {
-  const int best = amcl::heaviestCluster(filter_->clusters());
-  if (best < 0) return;
-  const amcl::Cluster& c = filter_->clusters()[static_cast<std::size_t>(best)];
+void AmclLocalization::publishEstimate(const Pose2D& estimate, Time stamp) {
+  // amcl_node publishAmclPose: the heaviest cluster's mean with "the overall filter covariance,
+  // rather than the covariance for the highest-weight cluster".
+  const amcl::Cluster c = amcl::setStatistics(filter_->particles());
   msg::PoseWithCovarianceStamped out;
   out.header.stamp = stamp;
   out.header.frame_id = "map";
-  out.pose.pose = msg::toPose(c.mean);
+  out.pose.pose = msg::toPose(estimate);
   // Row-major 6x6 over (x, y, z, roll, pitch, yaw), as amcl_node fills it.
   out.pose.covariance[0] = c.var_x;
   out.pose.covariance[1] = c.cov_xy;

@@ -12,6 +12,40 @@ int wrapYawIndex(int k) {
   return m - kYawBins / 2;
 }
 
+/// pf_cluster_stats' weighted sums over some particles.
+struct Sums {
+  double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0}, xx{0.0}, xy{0.0}, yy{0.0};
+  int n{0};
+
+  void add(const AmclParticle& p) {
+    w += p.weight;
+    x += p.weight * p.pose.x;
+    y += p.weight * p.pose.y;
+    c += p.weight * std::cos(p.pose.theta);
+    s += p.weight * std::sin(p.pose.theta);
+    xx += p.weight * p.pose.x * p.pose.x;
+    xy += p.weight * p.pose.x * p.pose.y;
+    yy += p.weight * p.pose.y * p.pose.y;
+    ++n;
+  }
+
+  Cluster statistics() const {
+    Cluster out;
+    out.weight = w;
+    out.count = n;
+    if (w <= 0.0) return out;
+    const double mx = x / w;
+    const double my = y / w;
+    out.mean = {mx, my, std::atan2(s, c)};
+    out.var_x = std::max(0.0, xx / w - mx * mx);
+    out.cov_xy = xy / w - mx * my;
+    out.var_y = std::max(0.0, yy / w - my * my);
+    const double r = std::hypot(c / w, s / w);
+    out.var_yaw = r > 0.0 ? -2.0 * std::log(std::min(r, 1.0)) : 0.0;
+    return out;
+  }
+};
+
 }  // namespace
 
 BinKey binKey(const Pose2D& pose) {
@@ -56,42 +90,18 @@ std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles
     }
     ++cluster_count;
   }
-  struct Sums {
-    double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0}, xx{0.0}, xy{0.0}, yy{0.0};
-    int n{0};
-  };
   std::vector<Sums> sums(static_cast<std::size_t>(cluster_count));
-  for (const auto& p : particles) {
-    Sums& s = sums[static_cast<std::size_t>(labels.at(binKey(p.pose)))];
-    s.w += p.weight;
-    s.x += p.weight * p.pose.x;
-    s.y += p.weight * p.pose.y;
-    s.c += p.weight * std::cos(p.pose.theta);
-    s.s += p.weight * std::sin(p.pose.theta);
-    s.xx += p.weight * p.pose.x * p.pose.x;
-    s.xy += p.weight * p.pose.x * p.pose.y;
-    s.yy += p.weight * p.pose.y * p.pose.y;
-    ++s.n;
-  }
+  for (const auto& p : particles) sums[static_cast<std::size_t>(labels.at(binKey(p.pose)))].add(p);
   std::vector<Cluster> out;
   out.reserve(sums.size());
-  for (const Sums& s : sums) {
-    Cluster c;
-    c.weight = s.w;
-    c.count = s.n;
-    if (s.w > 0.0) {
-      const double mx = s.x / s.w;
-      const double my = s.y / s.w;
-      c.mean = {mx, my, std::atan2(s.s, s.c)};
-      c.var_x = std::max(0.0, s.xx / s.w - mx * mx);
-      c.cov_xy = s.xy / s.w - mx * my;
-      c.var_y = std::max(0.0, s.yy / s.w - my * my);
-      const double r = std::hypot(s.c / s.w, s.s / s.w);
-      c.var_yaw = r > 0.0 ? -2.0 * std::log(std::min(r, 1.0)) : 0.0;
-    }
-    out.push_back(c);
-  }
+  for (const Sums& s : sums) out.push_back(s.statistics());
   return out;
+}
+
+Cluster setStatistics(const std::vector<AmclParticle>& particles) {
+  Sums sums;
+  for (const auto& p : particles) sums.add(p);
+  return sums.statistics();
 }
 
 int heaviestCluster(const std::vector<Cluster>& clusters) {

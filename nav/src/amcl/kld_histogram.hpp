@@ -34,7 +34,8 @@ struct Cluster {
   Pose2D mean{};
   int count{0};
   /// pf_cluster_stats' covariance: x / y from the weighted second moments, yaw as the circular
-  /// variance -2 ln |mean unit vector|.
+  /// variance -2 ln |mean unit vector| (pf.c takes the length of the unnormalised cos / sin
+  /// sums, the same for the whole set, whose weights sum to 1).
   double var_x{0.0};
   double cov_xy{0.0};
   double var_y{0.0};
@@ -44,6 +45,9 @@ struct Cluster {
 /// Connected components of the occupied bins, labelled in ascending bin order, with the
 /// weighted statistics of their particles (pf_cluster_stats).
 std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles);
+
+/// The same statistics over all particles (pf_cluster_stats' set mean and set->cov).
+Cluster setStatistics(const std::vector<AmclParticle>& particles);
 
 /// Index of the heaviest cluster (the first on ties), or -1 when none has positive weight
 /// (amcl_node getMaxWeightHyp).

@@ -101,7 +101,7 @@ class AmclLocalization : public Localization {
  public:
   /// Subscribes to the map, scan and initial-pose topics on `bus`; `seed` seeds all sampling.
   /// Publishes every new estimate on `/amcl_pose` (map frame, stamped with its scan's time,
-  /// with the heaviest cluster's covariance), as nav2_amcl does.
+  /// with the whole filter's covariance), as nav2_amcl does.
   AmclLocalization(const AmclParams& params, Bus& bus, uint64_t seed);
   ~AmclLocalization() override;
   AmclLocalization(const AmclLocalization&) = delete;
@@ -138,7 +138,7 @@ class AmclLocalization : public Localization {
   /// Odometry pose at `stamp`, interpolated in the history (clamped at its ends).
   Pose2D odomAt(Time stamp) const;
 
-  void publishEstimate(Time stamp);
+  void publishEstimate(const Pose2D& estimate, Time stamp);
 
   AmclParams params_;
   Bus& bus_;
