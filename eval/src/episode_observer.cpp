@@ -14,16 +14,14 @@ EpisodeObserver::EpisodeObserver(Bus& bus, const sim::Simulation& sim,
     // A message the bus refused is part of the record (SPEC 14: a defined, logged handling).
     facts_.events.push_back(Event{r.stamp, "rejected", {{"topic", r.topic}, {"reason", r.reason}}});
   });
-  // amcl publishes while it handles a scan, at most one odometry tick after the scan's stamp:
-  // the truth of that moment is what the estimate is compared with.
+  // An estimate is for its scan's stamp; amcl publishes it up to one odometry tick later. It is
+  // compared with the truth at the stamp, interpolated between the runner's steps.
   bus_.subscribe<msg::PoseWithCovarianceStamped>(
       "/amcl_pose", [this](const msg::PoseWithCovarianceStamped& p) {
-        const Vec2 estimate{p.pose.pose.position.x, p.pose.pose.position.y};
-        const double error = distance(estimate, sim_.truth().pose.position());
-        localization_error_sum_ += error;
-        localization_error_max_ = std::max(localization_error_max_, error);
-        ++localization_estimates_;
+        pending_estimates_.push_back(
+            {p.header.stamp, Vec2{p.pose.pose.position.x, p.pose.pose.position.y}});
       });
+  truth_history_.push_back({bus_.now(), sim_.truth().pose.position()});
   facts_.has_goal = goal_.has_value();
   if (goal_) {
     facts_.start_goal_distance = distance(sim_.truth().pose.position(), goal_->position());
@@ -56,7 +54,32 @@ void EpisodeObserver::pollPlanner(Time now) {
   }
 }
 
+void EpisodeObserver::scoreEstimates(Time now) {
+  truth_history_.push_back({now, sim_.truth().pose.position()});
+  while (!pending_estimates_.empty() && pending_estimates_.front().stamp <= now) {
+    const auto [stamp, estimate] = pending_estimates_.front();
+    pending_estimates_.pop_front();
+    // The first step at or after the stamp, and the one before it.
+    std::size_t i = 0;
+    while (i + 1 < truth_history_.size() && truth_history_[i].stamp < stamp) ++i;
+    Vec2 truth = truth_history_[i].position;
+    if (i > 0 && truth_history_[i].stamp > stamp) {
+      const auto& a = truth_history_[i - 1];
+      const auto& b = truth_history_[i];
+      const double f = (stamp - a.stamp).seconds() / (b.stamp - a.stamp).seconds();
+      truth = a.position + (b.position - a.position) * std::clamp(f, 0.0, 1.0);
+    }
+    const double error = distance(estimate, truth);
+    localization_error_sum_ += error;
+    localization_error_max_ = std::max(localization_error_max_, error);
+    ++localization_estimates_;
+  }
+  // A stamp is never more than a few odometry ticks old: one second of steps is plenty.
+  while (truth_history_.size() > 100) truth_history_.pop_front();
+}
+
 void EpisodeObserver::step(Time now, bool navigator_cancelled) {
+  scoreEstimates(now);
   const sim::GroundTruth& truth = sim_.truth();
   const std::optional<double> to_goal =
       goal_ ? std::optional<double>(distance(truth.pose.position(), goal_->position()))

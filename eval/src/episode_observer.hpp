@@ -3,6 +3,7 @@
 // rejected messages), sensor liveness, the planner's lifecycle and ground truth. It fills the
 // EpisodeFacts that expectations are judged on. Private to eval.
 
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -28,7 +29,13 @@ class EpisodeObserver {
   std::optional<std::pair<double, double>> localizationError() const;
 
  private:
+  struct Stamped {
+    Time stamp{};
+    Vec2 position{};
+  };
   void onEvent(const Event& event);
+  /// Records the truth at `now` and scores the estimates whose stamps it now covers.
+  void scoreEstimates(Time now);
   void pollPlanner(Time now);
 
   Bus& bus_;
@@ -36,6 +43,8 @@ class EpisodeObserver {
   std::optional<Pose2D> goal_;
   EpisodeFacts facts_{};
   std::optional<Time> planner_fault_{};
+  std::deque<Stamped> truth_history_{};      ///< true position after each runner step
+  std::deque<Stamped> pending_estimates_{};  ///< /amcl_pose positions not yet scored
   double localization_error_sum_{0.0};
   double localization_error_max_{0.0};
   int localization_estimates_{0};
