@@ -262,7 +262,8 @@ PlanResult NavfnPlanner::makePlan(const Costmap2D& costmap, const Pose2D& start,
   Vec2 best = goal.position();
   bool found = potentialAt(*goal_cell) < kPotHigh;
   if (!found && params_.tolerance > 0.0) {
-    // The goal cell was never reached, so the wavefront covered everything reachable.
+    // The goal cell was never reached: search the cells the propagation did reach before its
+    // cycle cap (and within its priority blocks' capacity), as navfn's tolerance search does.
     double best_sq = std::numeric_limits<double>::max();
     const double res = costmap.resolution();
     for (double y = goal.y - params_.tolerance; y <= goal.y + params_.tolerance; y += res) {
