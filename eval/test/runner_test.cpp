@@ -204,7 +204,7 @@ TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
     worst = std::max(worst, distance(f.estimate->position(), f.robot.position()));
   }
   EXPECT_GT(with_estimate, 10);
-  // The episode metric compares every /amcl_pose with the truth of its moment.
+  // The episode metric compares every /amcl_pose with the truth at its stamp.
   const EpisodeMetrics& m = run.result.metrics;
   ASSERT_TRUE(m.localization_error_mean && m.localization_error_max);
   EXPECT_GT(*m.localization_error_mean, 0.0);

@@ -37,8 +37,8 @@ struct EpisodeMetrics {
   std::optional<double> shortest_path_length{};
   /// m; the true distance from the robot to the goal when the episode ended (null: no goal).
   std::optional<double> final_goal_distance{};
-  /// m; distance from each localization estimate on /amcl_pose to the true pose when it was
-  /// published: mean and largest over the episode (null: no estimate, e.g. odometry-only).
+  /// m; distance from each localization estimate on /amcl_pose to the true position at its
+  /// stamp: mean and largest over the episode (null: no estimate, e.g. odometry-only).
   std::optional<double> localization_error_mean{};
   std::optional<double> localization_error_max{};
 };
