@@ -198,7 +198,9 @@ TEST(Runner, ReplayRecordsTheAmclEstimateBesideTheTruth) {
   double worst = 0.0;
   for (const ReplayFrame& f : run.replay->frames) {
     // amcl publishes after its first scans (5 Hz): every frame from then on has an estimate.
-    if (f.t >= 1.0) EXPECT_TRUE(f.estimate.has_value()) << f.t;
+    if (f.t >= 1.0) {
+      EXPECT_TRUE(f.estimate.has_value()) << f.t;
+    }
     if (!f.estimate) continue;
     ++with_estimate;
     worst = std::max(worst, distance(f.estimate->position(), f.robot.position()));
