@@ -81,6 +81,24 @@ TEST(ObstacleLayer, RayTracingClearsOldObstacles) {
   EXPECT_EQ(f.costAt(4.5, 2.5), msg::kLethalObstacle);
 }
 
+TEST(ObstacleLayer, AReturnBeyondObstacleRangeClearsItsOwnCell) {
+  // Costmap2D::raytraceLine visits the ray's last cell: a return 2.7 m away (beyond
+  // obstacle_max_range 2.5, within raytrace_max_range 3.0) clears the cell it lands on, here
+  // one marked when the robot was closer.
+  Fixture f;
+  auto r = ranges(8, std::numeric_limits<float>::infinity());
+  r[0] = 2.025F;  // x = 4.525, a cell centre
+  f.bus.publish("/scan", makeScan(f.bus.now(), r));
+  f.layer->updateBounds({2.5, 2.5, 0.0}, {});
+  ASSERT_EQ(f.costAt(4.525, 2.5), msg::kLethalObstacle);
+  f.bus.setNow(Time::fromSeconds(0.2));
+  f.setPose({1.8, 2.5, 0.0});
+  r[0] = 2.725F;  // the same cell, now 2.725 m away
+  f.bus.publish("/scan", makeScan(f.bus.now(), r));
+  f.layer->updateBounds({1.8, 2.5, 0.0}, {});
+  EXPECT_EQ(f.costAt(4.525, 2.5), msg::kFreeSpace);
+}
+
 TEST(ObstacleLayer, ARayLeavingTheGridClearsUpToItsEdge) {
   // Robot near the east edge of the 5 x 5 m grid: an obstacle 0.6 m ahead is marked, then the
   // return moves 2.8 m ahead, off the grid; the ray still clears the old cell on its way out.

@@ -122,16 +122,14 @@ void ObstacleLayer::raytrace(const Observation& obs, const ObservationSourcePara
     Vec2 delta = end - obs.origin;
     const double length = delta.norm();
     if (length <= 0.0) return;
-    bool truncated = false;
     if (length > src.raytrace_max_range) {
       end = obs.origin + delta * (src.raytrace_max_range / length);
-      truncated = true;
     }
     const Cell end_cell = grid_.worldToMapNoBounds(end);
     const double min_sq = src.raytrace_min_range * src.raytrace_min_range;
+    // Costmap2D::raytraceLine's bresenham2D ends with the last cell too: the return's own cell
+    // is cleared here and marked again below when it is within obstacle_max_range.
     forEachLineCell(*origin_cell, end_cell, [&](int x, int y) {
-      // Nav2 clears up to, not including, the cell of the return itself.
-      if (!truncated && x == end_cell.x && y == end_cell.y) return true;
       // The ray starts on the grid: once off it, it never comes back (the grid is convex).
       if (!grid_.inBounds({x, y})) return false;
       if (min_sq > 0.0 && (grid_.mapToWorld({x, y}) - obs.origin).squaredNorm() < min_sq) {
