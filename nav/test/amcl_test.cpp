@@ -175,7 +175,7 @@ TEST(Amcl, PublishesEachEstimateOnAmclPoseWithTheFilterCovariance) {
   // The covariance is the whole cloud's spread (Nav2's default alphas keep it decimetres wide),
   // and it is consistent with the estimate's true error.
   const auto& cov = last.pose.covariance;
-  const amcl::Cluster cloud = amcl::setStatistics(h.amcl().particles());
+  const amcl::Cluster cloud = amcl::clusterStatistics(h.amcl().particles()).set;
   EXPECT_DOUBLE_EQ(cov[0], cloud.var_x);
   EXPECT_DOUBLE_EQ(cov[7], cloud.var_y);
   EXPECT_DOUBLE_EQ(cov[35], cloud.var_yaw);
@@ -201,11 +201,11 @@ TEST(AmclKld, SetCovarianceSpansEveryClusterAsAmclPublishesIt) {
   // amcl puts on /amcl_pose) is wide: var x = (0.7 * 0.3) * 2^2 = 0.84.
   std::vector<AmclParticle> ps = {
       {{1.0, 1.0, 0.0}, 0.35}, {{1.0, 1.0, 0.0}, 0.35}, {{3.0, 1.0, 0.0}, 0.3}};
-  const auto clusters = amcl::clusterParticles(ps);
+  const auto clusters = amcl::clusterStatistics(ps).clusters;
   ASSERT_EQ(clusters.size(), 2U);
   const auto& best = clusters[static_cast<std::size_t>(amcl::heaviestCluster(clusters))];
   EXPECT_NEAR(best.var_x, 0.0, 1e-12);
-  const amcl::Cluster set = amcl::setStatistics(ps);
+  const amcl::Cluster set = amcl::clusterStatistics(ps).set;
   EXPECT_NEAR(set.weight, 1.0, 1e-12);
   EXPECT_EQ(set.count, 3);
   EXPECT_NEAR(set.mean.x, 1.6, 1e-12);
@@ -216,7 +216,7 @@ TEST(AmclKld, SetCovarianceSpansEveryClusterAsAmclPublishesIt) {
 TEST(AmclKld, ClusterCovarianceIsTheWeightedSecondMoment) {
   // Two equally weighted particles 0.2 m apart in x, in one bin: var x = 0.1^2, var y = 0.
   std::vector<AmclParticle> ps = {{{1.1, 1.2, 0.1}, 0.5}, {{1.3, 1.2, -0.1}, 0.5}};
-  const auto clusters = amcl::clusterParticles(ps);
+  const auto clusters = amcl::clusterStatistics(ps).clusters;
   ASSERT_EQ(clusters.size(), 1U);
   EXPECT_NEAR(clusters[0].var_x, 0.01, 1e-12);
   EXPECT_NEAR(clusters[0].var_y, 0.0, 1e-12);
@@ -497,7 +497,7 @@ TEST(AmclKld, ClustersJoinNeighbourBinsAndWrapTheHeading) {
                                   {{0.1, 0.1, -kPi + 0.01}, 0.3},
                                   {{0.6, 0.1, 0.0}, 0.1},  // neighbour bin of neither (yaw 0)
                                   {{5.0, 5.0, 0.0}, 0.3}};
-  const auto clusters = amcl::clusterParticles(ps);
+  const auto clusters = amcl::clusterStatistics(ps).clusters;
   ASSERT_EQ(clusters.size(), 3u);
   const int best = amcl::heaviestCluster(clusters);
   ASSERT_GE(best, 0);

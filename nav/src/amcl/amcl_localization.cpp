@@ -1,6 +1,5 @@
 #include <cmath>
 
-#include "amcl/kld_histogram.hpp"
 #include "amcl/laser_model.hpp"
 #include "amcl/likelihood_field.hpp"
 #include "amcl/motion_model.hpp"
@@ -168,7 +167,7 @@ void AmclLocalization::processScan(const msg::LaserScan& scan, const Pose2D& odo
 void AmclLocalization::publishEstimate(const Pose2D& estimate, Time stamp) {
   // amcl_node publishAmclPose: the heaviest cluster's mean with "the overall filter covariance,
   // rather than the covariance for the highest-weight cluster".
-  const amcl::Cluster c = amcl::setStatistics(filter_->particles());
+  const amcl::Cluster& c = filter_->setStatistics();
   msg::PoseWithCovarianceStamped out;
   out.header.stamp = stamp;
   out.header.frame_id = "map";

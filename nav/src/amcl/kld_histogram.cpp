@@ -17,12 +17,13 @@ struct Sums {
   double w{0.0}, x{0.0}, y{0.0}, c{0.0}, s{0.0}, xx{0.0}, xy{0.0}, yy{0.0};
   int n{0};
 
-  void add(const AmclParticle& p) {
+  /// `cos_t`, `sin_t`: of the particle's heading.
+  void add(const AmclParticle& p, double cos_t, double sin_t) {
     w += p.weight;
     x += p.weight * p.pose.x;
     y += p.weight * p.pose.y;
-    c += p.weight * std::cos(p.pose.theta);
-    s += p.weight * std::sin(p.pose.theta);
+    c += p.weight * cos_t;
+    s += p.weight * sin_t;
     xx += p.weight * p.pose.x * p.pose.x;
     xy += p.weight * p.pose.x * p.pose.y;
     yy += p.weight * p.pose.y * p.pose.y;
@@ -66,7 +67,7 @@ int kldSampleLimit(int bins, int min_samples, int max_samples, double pop_err, d
   return static_cast<int>(n);
 }
 
-std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles) {
+ClusterStats clusterStatistics(const std::vector<AmclParticle>& particles) {
   // Bin -> cluster label (-1 = not yet labelled).
   std::map<BinKey, int> labels;
   for (const auto& p : particles) labels.emplace(binKey(p.pose), -1);
@@ -90,18 +91,20 @@ std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles
     }
     ++cluster_count;
   }
+  // One pass, as pf_cluster_stats: every particle adds to its cluster's sums and to the set's.
   std::vector<Sums> sums(static_cast<std::size_t>(cluster_count));
-  for (const auto& p : particles) sums[static_cast<std::size_t>(labels.at(binKey(p.pose)))].add(p);
-  std::vector<Cluster> out;
-  out.reserve(sums.size());
-  for (const Sums& s : sums) out.push_back(s.statistics());
+  Sums set;
+  for (const auto& p : particles) {
+    const double c = std::cos(p.pose.theta);
+    const double s = std::sin(p.pose.theta);
+    sums[static_cast<std::size_t>(labels.at(binKey(p.pose)))].add(p, c, s);
+    set.add(p, c, s);
+  }
+  ClusterStats out;
+  out.clusters.reserve(sums.size());
+  for (const Sums& s : sums) out.clusters.push_back(s.statistics());
+  out.set = set.statistics();
   return out;
-}
-
-Cluster setStatistics(const std::vector<AmclParticle>& particles) {
-  Sums sums;
-  for (const auto& p : particles) sums.add(p);
-  return sums.statistics();
 }
 
 int heaviestCluster(const std::vector<Cluster>& clusters) {

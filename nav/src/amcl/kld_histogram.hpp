@@ -42,12 +42,14 @@ struct Cluster {
   double var_yaw{0.0};
 };
 
-/// Connected components of the occupied bins, labelled in ascending bin order, with the
-/// weighted statistics of their particles (pf_cluster_stats).
-std::vector<Cluster> clusterParticles(const std::vector<AmclParticle>& particles);
-
-/// The same statistics over all particles (pf_cluster_stats' set mean and set->cov).
-Cluster setStatistics(const std::vector<AmclParticle>& particles);
+/// pf_cluster_stats: the connected components of the occupied bins, labelled in ascending bin
+/// order, with the weighted statistics of their particles, and the same statistics over the
+/// whole set (its mean and set->cov), all from one pass over the particles.
+struct ClusterStats {
+  std::vector<Cluster> clusters{};
+  Cluster set{};
+};
+ClusterStats clusterStatistics(const std::vector<AmclParticle>& particles);
 
 /// Index of the heaviest cluster (the first on ties), or -1 when none has positive weight
 /// (amcl_node getMaxWeightHyp).

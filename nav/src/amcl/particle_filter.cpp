@@ -24,7 +24,7 @@ void ParticleFilter::initGaussian(const Pose2D& mean, double sigma_xy, double si
     p = {{x, y, normalizeAngle(yaw)}, weight};
   }
   w_slow_ = w_fast_ = 0.0;
-  clusters_ = clusterParticles(particles_);
+  stats_ = clusterStatistics(particles_);
 }
 
 void ParticleFilter::normalizeWeights(double total) {
@@ -79,13 +79,13 @@ void ParticleFilter::resample(const std::function<std::optional<Pose2D>()>& rand
   const double weight = 1.0 / static_cast<double>(scratch_.size());
   for (auto& p : scratch_) p.weight = weight;
   particles_.swap(scratch_);
-  clusters_ = clusterParticles(particles_);
+  stats_ = clusterStatistics(particles_);
 }
 
 std::optional<Pose2D> ParticleFilter::estimate() const {
-  const int best = heaviestCluster(clusters_);
+  const int best = heaviestCluster(stats_.clusters);
   if (best < 0) return std::nullopt;
-  return clusters_[static_cast<std::size_t>(best)].mean;
+  return stats_.clusters[static_cast<std::size_t>(best)].mean;
 }
 
 }  // namespace dmsnav::nav::amcl

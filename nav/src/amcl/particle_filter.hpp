@@ -40,7 +40,9 @@ class ParticleFilter {
   const std::vector<AmclParticle>& particles() const { return particles_; }
   Rng& rng() { return rng_; }
   /// Clusters as of the last init / resample (pf_cluster_stats).
-  const std::vector<Cluster>& clusters() const { return clusters_; }
+  const std::vector<Cluster>& clusters() const { return stats_.clusters; }
+  /// The whole set's mean and covariance as of the last init / resample (set->cov).
+  const Cluster& setStatistics() const { return stats_.set; }
   /// Mean of the heaviest cluster, if any cluster has weight.
   std::optional<Pose2D> estimate() const;
 
@@ -50,7 +52,7 @@ class ParticleFilter {
   std::vector<AmclParticle> particles_;
   std::vector<AmclParticle> scratch_;
   std::vector<double> cumulative_;
-  std::vector<Cluster> clusters_;
+  ClusterStats stats_;
   double w_slow_{0.0};
   double w_fast_{0.0};
 };
