@@ -21,7 +21,7 @@ EpisodeObserver::EpisodeObserver(Bus& bus, const sim::Simulation& sim,
         pending_estimates_.push_back(
             {p.header.stamp, Vec2{p.pose.pose.position.x, p.pose.pose.position.y}});
       });
-  truth_history_.push_back({bus_.now(), sim_.truth().pose.position()});
+  truth_history_.push({bus_.now(), sim_.truth().pose.position()});
   facts_.has_goal = goal_.has_value();
   if (goal_) {
     facts_.start_goal_distance = distance(sim_.truth().pose.position(), goal_->position());
@@ -55,7 +55,7 @@ void EpisodeObserver::pollPlanner(Time now) {
 }
 
 void EpisodeObserver::scoreEstimates(Time now) {
-  truth_history_.push_back({now, sim_.truth().pose.position()});
+  truth_history_.push({now, sim_.truth().pose.position()});
   while (!pending_estimates_.empty() && pending_estimates_.front().stamp <= now) {
     const auto [stamp, estimate] = pending_estimates_.front();
     pending_estimates_.pop_front();
@@ -74,8 +74,6 @@ void EpisodeObserver::scoreEstimates(Time now) {
     localization_error_max_ = std::max(localization_error_max_, error);
     ++localization_estimates_;
   }
-  // A stamp is never more than a few odometry ticks old: one second of steps is plenty.
-  while (truth_history_.size() > 100) truth_history_.pop_front();
 }
 
 void EpisodeObserver::step(Time now, bool navigator_cancelled) {

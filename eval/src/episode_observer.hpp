@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dmsnav/core/bus.hpp"
+#include "dmsnav/core/ring_buffer.hpp"
 #include "dmsnav/eval/expectations.hpp"
 #include "dmsnav/sim/simulation.hpp"
 
@@ -43,7 +44,9 @@ class EpisodeObserver {
   std::optional<Pose2D> goal_;
   EpisodeFacts facts_{};
   std::optional<Time> planner_fault_{};
-  std::deque<Stamped> truth_history_{};      ///< true position after each runner step
+  /// True position after each runner step, the last second: a stamp is never more than a few
+  /// odometry ticks old.
+  RingBuffer<Stamped> truth_history_{100};
   std::deque<Stamped> pending_estimates_{};  ///< /amcl_pose positions not yet scored
   double localization_error_sum_{0.0};
   double localization_error_max_{0.0};
