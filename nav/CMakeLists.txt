@@ -1,1 +1,7 @@
 dmsnav_layer(NAME nav DEPS dmsnav::core dmsnav::bt)
+
+# libFuzzer targets (cmake/fuzz.cmake, docs/fuzzing.md; tools/run_fuzzers.sh runs them).
+if(DMSNAV_FUZZ)
+  dmsnav_fuzz_target(nav_params_fuzz ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/nav_params_fuzz.cpp
+                     LIBS dmsnav_nav)
+endif()

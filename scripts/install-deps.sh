@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(cmake ninja-build g++ clang libclang-rt-14-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libeigen3-dev libyaml-cpp-dev libtinyxml2-dev nlohmann-json3-dev libpng-dev
+          libbenchmark-dev libeigen3-dev libyaml-cpp-dev libtinyxml2-dev libcli11-dev nlohmann-json3-dev libpng-dev
           pkg-config clang-format)
 if [[ "${1:-}" == "--browser" ]]; then
   packages+=(chromium)

@@ -69,7 +69,10 @@ ordered_json eventJson(const Event& event) {
   ordered_json out = ordered_json::object();
   out["t"] = rounded(event.stamp.seconds());
   out["type"] = event.type;
-  for (const auto& [key, value] : event.fields) {
+  for (const auto& field : event.fields) {
+    // Not a structured binding: clang 14 cannot capture one in the lambda below.
+    const auto& key = field.first;
+    const auto& value = field.second;
     if (key == "t" || key == "type") continue;  // reserved for the two fields above
     std::visit(
         [&](const auto& v) {

@@ -41,7 +41,10 @@ struct Grid {
       if (map.data[i] != 0) open.push({0.0, i, i % w, i / w});
     }
     while (!open.empty()) {
-      auto [d, i, sx, sy] = open.top();
+      // Not a structured binding: clang 14 cannot capture one in the lambda below.
+      const auto [d, i, source_x, source_y] = open.top();
+      const int sx = source_x;
+      const int sy = source_y;
       open.pop();
       if (d >= clearance[i]) continue;
       clearance[i] = d;
@@ -76,7 +79,9 @@ struct Grid {
     dist[from] = 0.0;
     open.push({0.0, from});
     while (!open.empty()) {
-      auto [d, i] = open.top();
+      // Not a structured binding: clang 14 cannot capture one in the lambda below.
+      const double d = open.top().first;
+      const int i = open.top().second;
       open.pop();
       if (d > dist[i]) continue;
       if (i == to) return d;
