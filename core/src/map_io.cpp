@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/core/file_check.hpp"
 #include "dmsnav/core/yaml.hpp"
 
 #if defined(DMSNAV_HAVE_PNG)
@@ -54,9 +55,8 @@ void checkThresholds(const YamlNode& root, const MapDescription& d) {
 }
 
 std::string readAll(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    imageFail(file, "an existing, readable image file", "no such file");
+  if (const auto problem = regularFileProblem(file)) {
+    imageFail(file, "an existing, readable image file", *problem);
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) imageFail(file, "a readable image file", "cannot open it");
@@ -175,7 +175,11 @@ GrayImage decodePng(const std::filesystem::path& file) {
   PngFile f;
   f.fp = std::fopen(file.c_str(), "rb");
   if (f.fp == nullptr) imageFail(file, "a readable PNG file", "cannot open it");
-  f.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  // libpng's default handlers print to stderr ("libpng error: ..."): ours only jump, and the
+  // InputError below is the one message.
+  f.png = png_create_read_struct(
+      PNG_LIBPNG_VER_STRING, nullptr, [](png_structp png, png_const_charp) { png_longjmp(png, 1); },
+      [](png_structp, png_const_charp) {});
   if (f.png == nullptr) imageFail(file, "a PNG reader", "out of memory");
   f.info = png_create_info_struct(f.png);
   if (f.info == nullptr || !readPngInfo(f)) imageFail(file, "a valid PNG header");
@@ -279,6 +283,8 @@ MapDescription loadMapDescription(const std::filesystem::path& yaml_file) {
   if (image.empty()) root["image"].fail("an image file name");
   const std::filesystem::path image_path(image);
   d.image = image_path.is_absolute() ? image_path : yaml_file.parent_path() / image_path;
+  d.yaml_file = yaml_file;
+  d.image_line = root.keyLine("image");
   d.resolution = root["resolution"].asDoubleIn(1e-6, 1e6, "m/pixel");
   const std::vector<double> origin = root["origin"].asDoubles(3);
   d.origin = Pose2D{origin[0], origin[1], origin[2]};
@@ -327,7 +333,15 @@ msg::OccupancyGrid occupancyFromImage(const GrayImage& image, const MapDescripti
 
 msg::OccupancyGrid loadMap(const std::filesystem::path& yaml_file) {
   const MapDescription description = loadMapDescription(yaml_file);
-  return occupancyFromImage(loadGrayImage(description.image), description);
+  GrayImage image;
+  try {
+    image = loadGrayImage(description.image);
+  } catch (const InputError& e) {
+    // A bad image is found through the map YAML's `image:` line: name both.
+    throw InputError(yaml_file.string(), description.image_line, "image (" + e.file() + ")",
+                     e.expected(), e.found());
+  }
+  return occupancyFromImage(image, description);
 }
 
 }  // namespace dmsnav

@@ -1,5 +1,6 @@
 #include "dmsnav/core/random.hpp"
 
+#include <charconv>
 #include <cmath>
 
 namespace dmsnav {
@@ -12,7 +13,16 @@ uint64_t mixSeed(uint64_t x) {
 }
 
 uint64_t deriveSeed(uint64_t base, uint64_t a, uint64_t b, uint64_t c) {
-  return mixSeed(mixSeed(mixSeed(mixSeed(base) ^ a) ^ b) ^ c);
+  return mixSeed(mixSeed(mixSeed(mixSeed(base) ^ a) ^ b) ^ c) & kMaxSeed;
+}
+
+std::optional<uint64_t> parseSeed(std::string_view text) {
+  uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  // from_chars accepts no sign or space; an overflow of uint64 is errc::result_out_of_range.
+  if (text.empty() || ec != std::errc() || ptr != end || !isValidSeed(value)) return std::nullopt;
+  return value;
 }
 
 double Rng::uniform() {

@@ -1,9 +1,14 @@
 #include "dmsnav/core/yaml.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
+#include <vector>
+
+#include "dmsnav/core/file_check.hpp"
 
 namespace dmsnav {
 namespace {
@@ -19,6 +24,32 @@ std::string joinChoices(std::initializer_list<std::string_view> choices) {
 
 std::string childPath(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+// At most one short line of what was found: a message never pastes a file (a binary file read
+// as YAML is one long scalar). Control bytes are shown escaped.
+std::string shortText(const std::string& text) {
+  constexpr std::size_t kMax = 60;
+  std::string out;
+  for (const char c : text) {
+    if (out.size() >= kMax) {
+      out += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    } else {
+      out += c;
+    }
+  }
+  return out;
 }
 
 std::string formatNumber(double v) {
@@ -51,12 +82,10 @@ int YamlNode::keyLine(std::string_view key) const {
 
 std::string YamlNode::text() const {
   if (!node_ || node_.IsNull()) return "nothing";
-  if (node_.IsScalar()) return "\"" + node_.Scalar() + "\"";
+  if (node_.IsScalar()) return "\"" + shortText(node_.Scalar()) + "\"";
   YAML::Emitter out;
   out << YAML::Flow << node_;
-  std::string s = out.c_str();
-  if (s.size() > 60) s = s.substr(0, 57) + "...";
-  return s;
+  return shortText(out.c_str());
 }
 
 void YamlNode::fail(const std::string& expected) const { fail(expected, text()); }
@@ -193,20 +222,68 @@ std::vector<double> YamlNode::asDoubles(std::size_t n) const {
   return out;
 }
 
+namespace {
+
+int lineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+// yaml-cpp keeps both pairs of a repeated key and a lookup finds the first: the second would be
+// silently ignored. Walked with a stack, so a deeply nested document cannot overflow ours.
+void rejectDuplicateKeys(const YAML::Node& root, const std::string& name) {
+  // Aliases make a small text a huge tree ("billion laughs"); no file of ours comes near this.
+  constexpr std::size_t kMaxNodes = 1'000'000;
+  std::size_t visited = 0;
+  std::vector<std::pair<YAML::Node, std::string>> stack{{root, ""}};
+  while (!stack.empty()) {
+    if (++visited > kMaxNodes) {
+      throw InputError(name, 0, "", "a YAML document of at most 1000000 nodes", "more");
+    }
+    const auto [node, path] = stack.back();
+    stack.pop_back();
+    if (node.IsMap()) {
+      std::map<std::string, int> seen;
+      for (const auto& kv : node) {
+        const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : std::string();
+        const std::string field = childPath(path, key);
+        if (kv.first.IsScalar()) {
+          const auto [it, fresh] = seen.emplace(key, lineOf(kv.first));
+          if (!fresh) {
+            throw InputError(
+                name, lineOf(kv.first), field,
+                "each key once in a mapping (first at line " + std::to_string(it->second) + ")",
+                "'" + key + "' again");
+          }
+        }
+        stack.emplace_back(kv.second, field);
+      }
+    } else if (node.IsSequence()) {
+      for (std::size_t i = 0; i < node.size(); ++i) {
+        stack.emplace_back(node[i], path + "[" + std::to_string(i) + "]");
+      }
+    }
+  }
+}
+
+}  // namespace
+
 YamlNode loadYamlString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
+  YAML::Node root;
   try {
-    return YamlNode(YAML::Load(text), file, "");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                      "valid YAML (" + e.msg + ")");
   }
+  rejectDuplicateKeys(root, name);
+  return YamlNode(root, file, "");
 }
 
 YamlNode loadYamlFile(const std::filesystem::path& file) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    throw InputError(file.string(), 0, "", "an existing, readable file", "no such file");
+  if (const auto problem = regularFileProblem(file)) {
+    throw InputError(file.string(), 0, "", "an existing, readable file", *problem);
   }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "", "a readable file", "cannot open it");

@@ -296,6 +296,26 @@ TEST(MapIo, MissingImageIsAnInputError) {
   expectInputError(tmp.path() / "absent.yaml", "no such file");
 }
 
+TEST(MapIo, AnImageThatIsAFolderADeviceOrMissingSaysWhichAndNamesTheYamlLine) {
+  TempDir tmp("image_kinds");
+  fs::create_directories(tmp.path() / "dir.pgm");
+  const fs::path dir_yaml = tmp.write("d.yaml", yamlFor("dir.pgm"));
+  expectInputError(dir_yaml, dir_yaml.string() + ":1: image (" + (tmp.path() / "dir.pgm").string() +
+                                 "): expected an existing, readable image file, got a folder");
+  expectInputError(tmp.write("n.yaml", yamlFor("/dev/null")),
+                   "n.yaml:1: image (/dev/null): expected an existing, readable image file, got a "
+                   "device (/dev/null)");
+  expectInputError(tmp.write("m.yaml", yamlFor("nope.pgm")), "got no such file");
+}
+
+TEST(MapIo, ABadPgmIsNamedWithTheMapYamlsImageLine) {
+  TempDir tmp("pgm_line");
+  tmp.write("bad.pgm", "P5\n3 2\n255\n\x01");
+  const fs::path yaml = tmp.write("m.yaml", "# a map\n" + yamlFor("bad.pgm"));
+  expectInputError(yaml, yaml.string() + ":2: image (" + (tmp.path() / "bad.pgm").string() +
+                             "): expected 6 raster bytes");
+}
+
 TEST(MapIo, BadYamlKeysAreInputErrorsWithLine) {
   TempDir tmp("keys");
   tmp.write("m.pgm", smallP5());

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <string>
+
 namespace dmsnav {
 namespace {
 
@@ -42,6 +45,46 @@ TEST(Yaml, SyntaxErrorHasALine) {
 
 TEST(Yaml, MissingFileIsInputError) {
   EXPECT_THROW(loadYamlFile("/nonexistent/x.yaml"), InputError);
+}
+
+std::string messageOf(const std::function<void()>& load) {
+  try {
+    load();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Yaml, ADuplicateKeyIsAnErrorNamingBothLines) {
+  // yaml-cpp keeps both pairs and a lookup finds the first: the second would be ignored silently.
+  EXPECT_EQ(messageOf([] { loadYamlString("a: 1\nb: 2\na: 3\n", "d.yaml"); }),
+            "d.yaml:3: a: expected each key once in a mapping (first at line 1), got 'a' again");
+  EXPECT_EQ(messageOf([] {
+              loadYamlString("peds:\n  - {speed: 1}\n  - speed: 1\n    speed: 2\n", "n.yaml");
+            }),
+            "n.yaml:4: peds[1].speed: expected each key once in a mapping (first at line 3), got "
+            "'speed' again");
+  EXPECT_EQ(messageOf([] { loadYamlString("a: 1\nb: {a: 2}\n", "ok.yaml"); }), "no error");
+}
+
+TEST(Yaml, AFileThatIsNotARegularFileSaysWhatItIs) {
+  EXPECT_NE(messageOf([] { loadYamlFile("/tmp"); }).find("got a folder"), std::string::npos);
+  EXPECT_NE(messageOf([] { loadYamlFile("/dev/null"); }).find("got a device (/dev/null)"),
+            std::string::npos);
+  EXPECT_NE(messageOf([] { loadYamlFile("/nonexistent/x.yaml"); }).find("got no such file"),
+            std::string::npos);
+}
+
+TEST(Yaml, WhatWasFoundIsAtMostOneShortLine) {
+  // A binary or huge file read as YAML is one long scalar: the message shows its start only.
+  std::string blob(5000, 'x');
+  blob[3] = '\t';
+  const std::string message = messageOf([&] { loadYamlString(blob, "big.yaml").fail("a map"); });
+  EXPECT_LT(message.size(), 120U) << message;
+  EXPECT_NE(message.find("got \"xxx\\txxxx"), std::string::npos) << message;
+  EXPECT_NE(message.find("...\""), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
 }
 
 }  // namespace

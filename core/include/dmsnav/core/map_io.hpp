@@ -23,6 +23,8 @@ struct MapDescription {
   double occupied_thresh{0.65};
   double free_thresh{0.25};
   MapMode mode{MapMode::kTrinary};
+  std::filesystem::path yaml_file{};  ///< the map YAML it was read from (for messages)
+  int image_line{0};                  ///< the line of its `image:` key
 };
 
 /// A decoded grey image, row 0 at the top as stored in the file.
