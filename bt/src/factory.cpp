@@ -146,11 +146,20 @@ Tree BtFactory::createTree(const std::string& tree_id) {
 
 namespace {
 std::string mainTreeOf(const ParsedDocument& document, const std::string& source) {
-  if (!document.main_tree.empty()) return document.main_tree;
+  std::string ids;
+  for (const auto& [id, tree] : document.trees) ids += (ids.empty() ? "" : ", ") + id;
+  if (!document.main_tree.empty()) {
+    if (document.trees.count(document.main_tree) != 0) return document.main_tree;
+    throw InputError(source, document.root_line, "root.main_tree_to_execute",
+                     "the ID of a BehaviorTree in the file (" + ids + ")",
+                     "'" + document.main_tree + "'");
+  }
   if (document.trees.size() == 1) return document.trees.begin()->first;
-  throw InputError(source, 0, "root.main_tree_to_execute",
+  throw InputError(source, document.root_line, "root.main_tree_to_execute",
                    "main_tree_to_execute when the file defines several trees",
-                   std::to_string(document.trees.size()) + " trees");
+                   document.trees.empty() ? std::string("no tree")
+                                          : std::to_string(document.trees.size()) + " trees (" +
+                                                ids + ") and none named");
 }
 }  // namespace
 
@@ -187,6 +196,7 @@ void validateDocument(const ParsedDocument& document,
 void BtFactory::validateFile(const std::filesystem::path& path) const {
   ParsedDocument document = loadXmlFile(path, manifests_);
   warnings_ = document.warnings;
+  mainTreeOf(document, path.string());  // a run starts the main tree: it must be known
   validateDocument(document, manifests_, enums_, [this](const std::string& id) {
     // Only built-ins are constructed (they have no side effects and check their own ports,
     // e.g. scripts); other nodes become placeholders so validation never runs user code.
@@ -199,6 +209,7 @@ void BtFactory::validateFile(const std::filesystem::path& path) const {
 void BtFactory::validateText(const std::string& xml_text) const {
   ParsedDocument document = loadXmlText(xml_text, kTextSource, manifests_);
   warnings_ = document.warnings;
+  mainTreeOf(document, kTextSource);
   validateDocument(document, manifests_, enums_, [this](const std::string& id) {
     // Only built-ins are constructed (they have no side effects and check their own ports,
     // e.g. scripts); other nodes become placeholders so validation never runs user code.

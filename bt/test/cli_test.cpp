@@ -35,15 +35,17 @@ TEST(BtCli, ModelsPrintsTheCatalogue) {
   EXPECT_NE(run({"models", "--all"}).out.find("ID=\"Sequence\""), std::string::npos);
 }
 
-TEST(BtCli, ValidateAcceptsGoodFilesAndStopsAtTheFirstBadOne) {
+// Every file is checked, as `dmsnav validate` does: a bad one does not hide the next.
+TEST(BtCli, ValidateChecksEveryFileAndExitsTwoIfOneIsBad) {
   const CliRun good = run({"validate", data("cli/good.xml")});
   EXPECT_EQ(good.code, 0) << good.err;
   EXPECT_NE(good.out.find("good.xml: ok"), std::string::npos);
   const CliRun bad =
       run({"validate", data("cli/good.xml"), data("cli/bad_port.xml"), data("cli/good.xml")});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("bad_port.xml:4: <Spin>.spin_distance"), std::string::npos) << bad.err;
-  EXPECT_EQ(bad.out, data("cli/good.xml") + ": ok\n");
+  EXPECT_EQ(bad.err.rfind("error: " + data("cli/bad_port.xml") + ":4: <Spin>.spin_distance", 0), 0U)
+      << bad.err;
+  EXPECT_EQ(bad.out, data("cli/good.xml") + ": ok\n" + data("cli/good.xml") + ": ok\n");
 }
 
 TEST(BtCli, PrintShowsAnIndentedOutline) {

@@ -45,6 +45,8 @@ struct ParsedTree {
 
 struct ParsedDocument {
   std::map<std::string, ParsedTree> trees{};
+  /// The line of the top file's <root> element (where main_tree_to_execute belongs).
+  int root_line{0};
   /// From `main_tree_to_execute` of the top file (includes do not override it).
   std::string main_tree{};
   /// <TreeNodesModel> entries of the loaded files (also SubTree models).

@@ -191,6 +191,12 @@ void TreeBuilder::readPorts(const XmlElement& element, const TreeNodeManifest& m
   }
   // Defaults fill the ports the XML leaves out (BT.CPP 4.x createNodeFromXML).
   for (const auto& [name, info] : manifest.ports) {
+    if (info.required && !info.hasDefault() && config.input_ports.count(name) == 0 &&
+        config.output_ports.count(name) == 0) {
+      throw InputError(element.file, element.line, node + "." + name,
+                       "a value (" + element.id + " cannot run without it and it has no default)",
+                       "nothing");
+    }
     if (!info.default_string) continue;
     const std::string& text = *info.default_string;
     if (info.direction != PortDirection::OUTPUT && config.input_ports.count(name) == 0) {

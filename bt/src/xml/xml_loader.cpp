@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/core/file_check.hpp"
 
 namespace dmsnav::bt {
 namespace {
@@ -38,6 +39,69 @@ std::string suggestion(const std::string& name,
   return {};
 }
 
+/// TinyXML's error in words: its ErrorStr() is "Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14
+/// (0xe) Line number=5: XMLElement name=Sequence", which a user should not have to decode.
+std::string xmlErrorWords(const tinyxml2::XMLDocument& doc) {
+  std::string words;
+  switch (doc.ErrorID()) {
+    case tinyxml2::XML_ERROR_FILE_NOT_FOUND:
+      words = "no such file";
+      break;
+    case tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED:
+      words = "a file it cannot open";
+      break;
+    case tinyxml2::XML_ERROR_FILE_READ_ERROR:
+      words = "a file it cannot read";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      words = "a malformed element";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      words = "a malformed attribute (name=\"value\", quoted)";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      words = "malformed text between elements";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+      words = "a malformed CDATA section";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      words = "a malformed comment";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+      words = "a malformed <?xml ... ?>";
+      break;
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+      words = "an unknown <! ... > construct";
+      break;
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      words = "an empty document";
+      break;
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      words = "a closing tag that does not match the open element";
+      break;
+    case tinyxml2::XML_ERROR_PARSING:
+      words = "malformed XML";
+      break;
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      words = "elements nested too deeply";
+      break;
+    default:
+      words = "malformed XML";
+      break;
+  }
+  // The detail after "Line number=N: " names the element, e.g. "XMLElement name=Sequence".
+  const std::string raw = doc.ErrorStr() != nullptr ? doc.ErrorStr() : "";
+  const std::string marker = "XMLElement name=";
+  const std::size_t at = raw.find(marker);
+  if (at != std::string::npos) {
+    std::string name = raw.substr(at + marker.size());
+    name = name.substr(0, name.find_first_of(" \n"));
+    if (!name.empty() && name.size() <= 64) words += " (in <" + name + ">)";
+  }
+  return words;
+}
+
 class Loader {
  public:
   explicit Loader(const std::map<std::string, TreeNodeManifest>& models) : models_(models) {}
@@ -47,9 +111,11 @@ class Loader {
     std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
     if (ec) canonical = path;
     const std::string name = path.string();
-    if (!std::filesystem::is_regular_file(canonical)) {
-      if (included_from.empty()) throw InputError(name, 0, "file", "an existing XML file", name);
-      throw InputError(included_from, line, "include.path", "an existing file", name);
+    if (const auto problem = regularFileProblem(canonical)) {
+      if (included_from.empty())
+        throw InputError(name, 0, "file", "an existing XML file", *problem);
+      throw InputError(included_from, line, "include.path", "an existing file",
+                       *problem + ": " + name);
     }
     if (std::find(stack_.begin(), stack_.end(), canonical) != stack_.end()) {
       std::string chain;
@@ -78,8 +144,7 @@ class Loader {
   void loadDocument(tinyxml2::XMLDocument& doc, const std::string& file,
                     const std::filesystem::path& dir) {
     if (doc.Error()) {
-      throw InputError(file, doc.ErrorLineNum(), "xml", "well-formed XML",
-                       doc.ErrorStr() != nullptr ? doc.ErrorStr() : "a parse error");
+      throw InputError(file, doc.ErrorLineNum(), "xml", "well-formed XML", xmlErrorWords(doc));
     }
     const tinyxml2::XMLElement* root = doc.RootElement();
     if (root == nullptr || std::string(root->Name()) != "root") {
@@ -93,6 +158,7 @@ class Loader {
       loadInclude(*inc, file, dir);
     }
     if (top) {
+      document_.root_line = root->GetLineNum();
       if (const char* main = root->Attribute("main_tree_to_execute")) document_.main_tree = main;
     }
     readModels(*root, file);

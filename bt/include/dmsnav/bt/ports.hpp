@@ -40,6 +40,10 @@ struct PortInfo {
   StringToAny converter{};
   /// The type is an enum, so scripting-enum names are accepted as literals.
   bool is_enum{false};
+  /// The node cannot run without a value here (dmsnav's addition to BT.CPP's model, see
+  /// Required()): a tree that gives none and has no default is rejected when it is built, so
+  /// `bt validate` refuses what would fail at the first tick.
+  bool required{false};
 
   bool hasDefault() const { return default_string.has_value() || default_value.has_value(); }
 };
@@ -118,6 +122,14 @@ std::pair<std::string, PortInfo> InputPort(std::string_view name, D&& default_va
                                            std::string_view description) {
   auto port = InputPort<T>(name, description);
   detail::setDefault<T>(port.second, std::forward<D>(default_value));
+  return port;
+}
+
+/// Marks a port without default as one the node cannot run without, e.g.
+/// `Required(InputPort<int>("num_cycles", ...))` (BT.CPP's Repeat throws at its first tick when
+/// num_cycles is missing; here the tree is refused when built, with its file and line).
+inline std::pair<std::string, PortInfo> Required(std::pair<std::string, PortInfo> port) {
+  port.second.required = true;
   return port;
 }
 

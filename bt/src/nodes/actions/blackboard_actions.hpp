@@ -15,8 +15,9 @@ class SetBlackboardNode : public SyncActionNode {
   SetBlackboardNode(const std::string& name, const NodeConfig& config)
       : SyncActionNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort("value", "value to write: a literal or {other_key} to copy an entry"),
-            BidirectionalPort("output_key", "the blackboard entry to write")};
+    return {
+        Required(InputPort("value", "value to write: a literal or {other_key} to copy an entry")),
+        Required(BidirectionalPort("output_key", "the blackboard entry to write"))};
   }
 
  protected:
@@ -52,7 +53,7 @@ class UnsetBlackboardNode : public SyncActionNode {
   UnsetBlackboardNode(const std::string& name, const NodeConfig& config)
       : SyncActionNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort<std::string>("key", "key of the entry to remove")};
+    return {Required(InputPort<std::string>("key", "key of the entry to remove"))};
   }
 
  protected:

@@ -12,7 +12,7 @@ class ScriptNode : public SyncActionNode {
   ScriptNode(const std::string& name, const NodeConfig& config)
       : SyncActionNode(name, config), script_(*this, "code") {}
   static PortsList providedPorts() {
-    return {InputPort<std::string>("code", "statements to run, e.g. counter += 1")};
+    return {Required(InputPort<std::string>("code", "statements to run, e.g. counter += 1"))};
   }
 
  protected:
@@ -32,7 +32,7 @@ class ScriptConditionNode : public ConditionNode {
   ScriptConditionNode(const std::string& name, const NodeConfig& config)
       : ConditionNode(name, config), script_(*this, "code") {}
   static PortsList providedPorts() {
-    return {InputPort<std::string>("code", "an expression that is true or false")};
+    return {Required(InputPort<std::string>("code", "an expression that is true or false"))};
   }
 
  protected:

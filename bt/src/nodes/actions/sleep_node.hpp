@@ -12,7 +12,9 @@ namespace dmsnav::bt {
 class SleepNode : public StatefulActionNode {
  public:
   SleepNode(const std::string& name, const NodeConfig& config) : StatefulActionNode(name, config) {}
-  static PortsList providedPorts() { return {InputPort<unsigned>("msec", "time to sleep")}; }
+  static PortsList providedPorts() {
+    return {Required(InputPort<unsigned>("msec", "time to sleep"))};
+  }
 
   NodeStatus onStart() override {
     auto msec = getInput<unsigned>("msec");

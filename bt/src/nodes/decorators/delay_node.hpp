@@ -13,7 +13,8 @@ class DelayNode : public DecoratorNode {
  public:
   DelayNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort<unsigned>("delay_msec", "tick the child after this many milliseconds")};
+    return {
+        Required(InputPort<unsigned>("delay_msec", "tick the child after this many milliseconds"))};
   }
 
   void halt() override {

@@ -32,10 +32,11 @@ class LoopNode : public DecoratorNode {
     }
   }
   static PortsList providedPorts() {
-    return {BidirectionalPort("queue", "values to loop over: a;b;c or a blackboard queue"),
-            InputPort<NodeStatus>("if_empty", NodeStatus::SUCCESS,
-                                  "status when the queue is empty: SUCCESS, FAILURE, SKIPPED"),
-            OutputPort<T>("value", "the current value")};
+    return {
+        Required(BidirectionalPort("queue", "values to loop over: a;b;c or a blackboard queue")),
+        InputPort<NodeStatus>("if_empty", NodeStatus::SUCCESS,
+                              "status when the queue is empty: SUCCESS, FAILURE, SKIPPED"),
+        OutputPort<T>("value", "the current value")};
   }
 
   void halt() override {

@@ -15,7 +15,7 @@ class PreconditionNode : public DecoratorNode {
   PreconditionNode(const std::string& name, const NodeConfig& config)
       : DecoratorNode(name, config), script_(*this, "if") {}
   static PortsList providedPorts() {
-    return {InputPort<std::string>("if", "script; the child is ticked while it is true"),
+    return {Required(InputPort<std::string>("if", "script; the child is ticked while it is true")),
             InputPort<NodeStatus>("else", NodeStatus::FAILURE,
                                   "status returned when the condition is false")};
   }

@@ -12,7 +12,8 @@ class RepeatNode : public DecoratorNode {
  public:
   RepeatNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort<int>("num_cycles", "repeat a successful child up to N times (-1: infinite)")};
+    return {Required(
+        InputPort<int>("num_cycles", "repeat a successful child up to N times (-1: infinite)"))};
   }
 
   void halt() override {

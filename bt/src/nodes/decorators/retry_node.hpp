@@ -12,8 +12,8 @@ class RetryNode : public DecoratorNode {
  public:
   RetryNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort<int>("num_attempts",
-                           "execute again a failing child up to N times (-1: infinite)")};
+    return {Required(InputPort<int>("num_attempts",
+                                    "execute again a failing child up to N times (-1: infinite)"))};
   }
 
   void halt() override {

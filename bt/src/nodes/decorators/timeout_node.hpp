@@ -14,7 +14,8 @@ class TimeoutNode : public DecoratorNode {
  public:
   TimeoutNode(const std::string& name, const NodeConfig& config) : DecoratorNode(name, config) {}
   static PortsList providedPorts() {
-    return {InputPort<unsigned>("msec", "after this many milliseconds, halt the child and fail")};
+    return {Required(
+        InputPort<unsigned>("msec", "after this many milliseconds, halt the child and fail"))};
   }
 
   void halt() override {
