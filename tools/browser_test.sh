@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Browser test of the replay viewer: writes a replay with the built dmsnav and opens it in headless
 # Chromium (Debian's /usr/bin/chromium, driven by playwright-core from npm; no browser download),
-# checking for console errors, a non-blank canvas, and that scrubbing changes the frame.
+# checking for console errors, a non-blank canvas, that scrubbing changes the frame, that the
+# behavior-tree panel shows the nodes' statuses at the cursor's time and that the header shows the
+# seed's exact digits (SEED=N picks the episode's seed).
 # Usage: tools/browser_test.sh BUILD_DIR   (e.g. build/release; CHROMIUM=/path overrides)
 # Needs: scripts/install-deps.sh --browser (chromium, nodejs, npm).
 set -euo pipefail
@@ -23,5 +25,7 @@ fi
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cd "$root"
-"$dmsnav" run scenarios/dynamic_world/peds_1.0.yaml --system std --seed 7 --replay "$work/replay.html"
-CHROMIUM="$chromium" node "$root/tools/browser/replay_test.mjs" "$work/replay.html"
+# A seed with many digits (below 2^53): the header must show every one of them.
+seed="${SEED:-4503599627370497}"
+"$dmsnav" run scenarios/dynamic_world/peds_1.0.yaml --system std --seed "$seed" --replay "$work/replay.html"
+CHROMIUM="$chromium" SEED="$seed" node "$root/tools/browser/replay_test.mjs" "$work/replay.html"

@@ -157,21 +157,76 @@ Json costmapsJson(const ReplayData& replay) {
   return out;
 }
 
-Json timelineJson(const ReplayData& replay) {
-  const Json result = toJson(replay.result);
-  const Json events = result["events"];
-  Json transitions = Json::array();
-  for (const TreeTransition& transition : replay.tree_transitions) {
-    transitions.push_back(
-        {transition.t, transition.tree, transition.node, transition.from, transition.to});
+/// The trees' nodes ([uid, parent uid, name, ID, path] in uid order) and their transitions as
+/// int streams: time in ms, tree index, node index into that tree's list, from and to as indexes
+/// into `statuses`. A transition naming a tree or node outside the catalogue adds it (parent 0).
+struct TreesJson {
+  Json trees = Json::array();
+  Json transitions;
+  Json statuses = Json::array({"IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"});
+};
+
+TreesJson treesJson(const ReplayData& replay) {
+  TreesJson out;
+  std::vector<std::map<std::string, int64_t>> node_index;
+  std::map<std::string, int64_t> tree_index;
+  auto addTree = [&](const std::string& name) {
+    tree_index[name] = static_cast<int64_t>(out.trees.size());
+    out.trees.push_back(Json{{"name", name}, {"nodes", Json::array()}, {"raw", 0}, {"dropped", 0}});
+    node_index.emplace_back();
+  };
+  auto addNode = [&](int64_t tree, uint16_t uid, uint16_t parent, const std::string& name,
+                     const std::string& id, const std::string& path) {
+    Json& nodes = out.trees[static_cast<std::size_t>(tree)]["nodes"];
+    node_index[static_cast<std::size_t>(tree)][path] = static_cast<int64_t>(nodes.size());
+    nodes.push_back(Json::array({uid, parent, name, id, path}));
+  };
+  for (const ReplayTree& tree : replay.trees) {
+    addTree(tree.name);
+    const int64_t k = tree_index[tree.name];
+    out.trees[static_cast<std::size_t>(k)]["raw"] = tree.raw_transitions;
+    out.trees[static_cast<std::size_t>(k)]["dropped"] = tree.dropped_transitions;
+    for (const ReplayTreeNode& node : tree.nodes) {
+      addNode(k, node.uid, node.parent, node.name, node.id, node.path);
+    }
   }
-  return Json{{"events", events}, {"bt", transitions}};
+  auto statusIndex = [&](const std::string& status) {
+    for (std::size_t i = 0; i < out.statuses.size(); ++i) {
+      if (out.statuses[i] == status) return static_cast<int64_t>(i);
+    }
+    out.statuses.push_back(status);
+    return static_cast<int64_t>(out.statuses.size() - 1);
+  };
+  std::vector<int64_t> t, tree, node, from, to;
+  for (const TreeTransition& transition : replay.tree_transitions) {
+    if (tree_index.count(transition.tree) == 0) addTree(transition.tree);
+    const int64_t k = tree_index[transition.tree];
+    auto& nodes = node_index[static_cast<std::size_t>(k)];
+    if (nodes.count(transition.node) == 0) {
+      addNode(k, transition.uid, 0, transition.name.empty() ? transition.node : transition.name, "",
+              transition.node);
+    }
+    t.push_back(static_cast<int64_t>(std::llround(transition.t * 1000.0)));
+    tree.push_back(k);
+    node.push_back(nodes[transition.node]);
+    from.push_back(statusIndex(transition.from));
+    to.push_back(statusIndex(transition.to));
+  }
+  out.transitions = Json{{"count", t.size()},
+                         {"t", encodeIntStream(t)},
+                         {"tree", encodeIntStream(tree)},
+                         {"node", encodeIntStream(node)},
+                         {"from", encodeIntStream(from)},
+                         {"to", encodeIntStream(to)}};
+  return out;
 }
 
 Json replayJson(const ReplayData& replay, const ReplayHtmlOptions& options) {
   Json json;
-  json["format"] = "dmsnav-replay-1";
+  json["format"] = "dmsnav-replay-2";  // 2: trees, seed string, bt as streams
   json["title"] = replay.title;
+  // A string: JSON numbers above 2^53 lose digits in JavaScript.
+  json["seed"] = std::to_string(replay.result.seed);
   Json result = toJson(replay.result);
   result.erase("events");
   json["result"] = result;
@@ -188,7 +243,10 @@ Json replayJson(const ReplayData& replay, const ReplayHtmlOptions& options) {
   json["frames"] =
       framesJson(keptFrames(replay, options.min_frame_period), options.max_scan_points);
   json["costmaps"] = costmapsJson(replay);
-  json["timeline"] = timelineJson(replay);
+  TreesJson trees = treesJson(replay);
+  json["trees"] = std::move(trees.trees);
+  json["statuses"] = std::move(trees.statuses);
+  json["timeline"] = Json{{"events", toJson(replay.result)["events"]}, {"bt", trees.transitions}};
   return json;
 }
 

@@ -1,5 +1,6 @@
 #include "replay_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dmsnav/core/names.hpp"
@@ -17,6 +18,10 @@ constexpr double kDynamicGridPeriod = 0.5;
 /// the recorder needs no system): the detector's input, its mask, the dynamic layer's own grid.
 constexpr const char* kDetectorInputTopic = "/local_costmap/voxel_layer/costmap";
 constexpr const char* kDynamicLayerTopic = "/local_costmap/dynamic_layer/costmap";
+/// Transitions kept per tree. Folded per instant, a 120 s house episode with dms keeps 677
+/// (navigator) and 111 (supervisor) of 118 280 status changes; the cap only bounds a tree that
+/// changes every tick for hours.
+constexpr std::size_t kMaxTreeTransitions = 100000;
 
 std::vector<Vec2> pathPoints(const msg::Path& path, const std::optional<Pose2D>& transform) {
   std::vector<Vec2> out;
@@ -32,6 +37,10 @@ std::vector<Vec2> pathPoints(const msg::Path& path, const std::optional<Pose2D>&
 
 ReplayRecorder::ReplayRecorder(Bus& bus, const sim::Simulation& sim, double frame_period_s)
     : bus_(bus), sim_(sim), frame_period_(Duration::fromSeconds(frame_period_s)) {
+  for (const NamedTree& tree : offeredTrees(bus_)) {
+    trees_.push_back(
+        std::make_unique<TreeTransitionRecorder>(tree.name, *tree.tree, kMaxTreeTransitions));
+  }
   // The scan callback runs inside the simulator's publish, so truth() is the pose the scan was
   // taken from.
   bus_.subscribe<msg::LaserScan>(names::kScan, [this](const msg::LaserScan& scan) {
@@ -146,6 +155,14 @@ void ReplayRecorder::maybeSnapshot(Time now, const std::string& topic, const std
 void ReplayRecorder::finish(ReplayData& replay) {
   replay.frames = std::move(frames_);
   replay.costmaps = std::move(costmaps_);
+  for (auto& tree : trees_) {
+    tree->finish();
+    replay.trees.push_back(tree->catalogue());
+    for (TreeTransition& t : tree->transitions()) replay.tree_transitions.push_back(std::move(t));
+    tree->transitions().clear();
+  }
+  std::stable_sort(replay.tree_transitions.begin(), replay.tree_transitions.end(),
+                   [](const TreeTransition& a, const TreeTransition& b) { return a.t < b.t; });
 }
 
 }  // namespace dmsnav::eval

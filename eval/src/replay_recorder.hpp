@@ -3,12 +3,14 @@
 // in the map frame with the TRUE robot pose: the replay shows what really happened, and what the
 // stack believed (plans, costmaps) placed by the true odom -> map transform. Private to eval.
 
+#include <memory>
 #include <optional>
 
 #include "dmsnav/core/bus.hpp"
 #include "dmsnav/core/messages.hpp"
 #include "dmsnav/eval/episode.hpp"
 #include "dmsnav/sim/simulation.hpp"
+#include "replay_trees.hpp"
 
 namespace dmsnav::eval {
 
@@ -17,11 +19,12 @@ class ReplayRecorder {
   /// Subscribes to /scan, /odom, /amcl_pose, /plan, /local_plan and the two costmaps, and to the
   /// dynamic-obstacle system's topics when a system publishes them: its input grid, its mask, the
   /// dynamic layer's own grid (costmap snapshots), /detection (blob contours) and
-  /// /local_costmap/tracking (tracks with their velocity).
+  /// /local_costmap/tracking (tracks with their velocity). Attaches a TreeTransitionRecorder to
+  /// every behavior tree the system offers (replay_trees.hpp).
   ReplayRecorder(Bus& bus, const sim::Simulation& sim, double frame_period_s);
   /// Called after every runner step; records a frame when one is due.
   void step(Time now);
-  /// Moves the recorded frames and costmaps into `replay`.
+  /// Moves the recorded frames, costmaps and tree transitions into `replay`.
   void finish(ReplayData& replay);
 
  private:
@@ -49,6 +52,7 @@ class ReplayRecorder {
   std::vector<ReplayFrame> frames_{};
   std::vector<CostmapSnapshot> costmaps_{};
   int latest_local_index_{-1};
+  std::vector<std::unique_ptr<TreeTransitionRecorder>> trees_{};
 };
 
 }  // namespace dmsnav::eval

@@ -19,7 +19,9 @@ h1 { font-size: 16px; margin: 0 0 6px; }
 .outcome-bad { color: #c62828; font-weight: bold; }
 #main { display: flex; gap: 12px; align-items: flex-start; }
 #view { border: 1px solid #999; background: #fff; image-rendering: pixelated; }
-#side { width: 330px; max-height: 640px; overflow: auto; }
+#side { width: 450px; }
+#bt-box { max-height: 420px; overflow: auto; }
+#timeline-box { max-height: 240px; overflow: auto; }
 #controls { margin: 6px 0; display: flex; gap: 8px; align-items: center; flex-wrap: wrap; }
 #scrub { width: 420px; }
 #strip { border: 1px solid #ccc; background: #fff; display: block; margin-bottom: 6px; }
@@ -28,8 +30,13 @@ table { border-collapse: collapse; width: 100%; }
 td { padding: 1px 4px; border-bottom: 1px solid #eee; vertical-align: top; }
 tr.future { color: #aaa; }
 tr.item { cursor: pointer; }
-.st-RUNNING { color: #e69500; } .st-SUCCESS { color: #1a7f37; } .st-FAILURE { color: #c62828; }
-.st-IDLE { color: #888; }
+/* Node status badges in Groot2's colours. */
+td.bt-status { width: 72px; min-width: 72px; white-space: nowrap; text-align: center; font-size: 11px;
+                font-weight: bold; color: #fff; border-radius: 3px; }
+.st-RUNNING { background: #f39c12; } .st-SUCCESS { background: #27ae60; }
+.st-FAILURE { background: #e74c3c; } .st-IDLE { background: #b0b0b0; } .st-SKIPPED { background: #8fb3d9; }
+tr.bt-tree td { font-weight: bold; background: #eef; }
+td.bt-name small { color: #777; margin-left: 4px; }
 h2 { font-size: 13px; margin: 10px 0 4px; }
 </style>
 </head>
@@ -50,8 +57,9 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
 <div id="main">
   <canvas id="view" width="800" height="400"></canvas>
   <div id="side">
-    <h2>Behavior-tree status</h2><table id="bt"></table>
-    <h2>Timeline</h2><table id="timeline"></table>
+    <h2>Behavior-tree status</h2>
+    <div id="bt-box"><table id="bt"></table><div id="bt-empty"></div></div>
+    <h2>Timeline</h2><div id="timeline-box"><table id="timeline"></table></div>
   </div>
 </div>
 <script id="replay-data" type="application/json">@@DATA@@</script>
@@ -136,6 +144,24 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const footprint = D.footprint.map(p => [p[0] / 100, p[1] / 100]);
   const objects = D.objects.map(poly => poly.map(p => [p[0] / 100, p[1] / 100]));
   const endTime = count > 0 ? T[count - 1] : 0;
+  // Behavior trees: each tree's nodes in uid order ([uid, parent uid, name, ID, path]) and the
+  // transitions as streams (time in ms, tree index, node index, from and to as status indexes).
+  const statusNames = D.statuses || ["IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"];
+  const trees = (D.trees || []).map(tree => {
+    const nodes = tree.nodes.map(n => ({ uid: n[0], parent: n[1], name: n[2], id: n[3], path: n[4] }));
+    const byUid = new Map(nodes.map(n => [n.uid, n]));
+    nodes.forEach(n => {
+      let depth = 0;
+      for (let p = byUid.get(n.parent); p && depth < nodes.length; p = byUid.get(p.parent)) depth++;
+      n.depth = depth;
+    });
+    return { name: tree.name, nodes: nodes, raw: tree.raw, dropped: tree.dropped, recorded: 0,
+             status: new Uint8Array(nodes.length) };
+  });
+  const BT = { count: D.timeline.bt.count, t: ints(D.timeline.bt.t).map(v => v / 1000),
+               tree: ints(D.timeline.bt.tree), node: ints(D.timeline.bt.node),
+               from: ints(D.timeline.bt.from), to: ints(D.timeline.bt.to) };
+  for (let i = 0; i < BT.count; i++) trees[BT.tree[i]].recorded++;
 
   // World -> canvas: the map's extent fitted into the canvas.
   const map = D.map;
@@ -311,16 +337,24 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const strip = document.getElementById("strip");
   const sctx = strip.getContext("2d");
   const sx = t => endTime > 0 ? 4 + (strip.width - 8) * t / endTime : 4;
+  // The ticks are drawn once (a tree may make thousands of transitions); each redraw copies them.
+  let stripBase = null;
   function drawStrip(t) {
-    sctx.fillStyle = "#fff"; sctx.fillRect(0, 0, strip.width, strip.height);
-    D.timeline.bt.forEach(b => {
-      sctx.fillStyle = b[4] === "FAILURE" ? "#ef9a9a" : "#c5cae9";
-      sctx.fillRect(sx(b[0]), 14, 1, 10);
-    });
-    D.timeline.events.forEach(e => {
-      sctx.fillStyle = /fault|collision|contact|error/.test(e.type) ? "#c62828" : "#2e7d32";
-      sctx.fillRect(sx(e.t) - 1, 2, 3, 11);
-    });
+    if (!stripBase || stripBase.width !== strip.width) {
+      stripBase = document.createElement("canvas");
+      stripBase.width = strip.width; stripBase.height = strip.height;
+      const b = stripBase.getContext("2d");
+      b.fillStyle = "#fff"; b.fillRect(0, 0, strip.width, strip.height);
+      for (let i = 0; i < BT.count; i++) {
+        b.fillStyle = statusNames[BT.to[i]] === "FAILURE" ? "#ef9a9a" : "#c5cae9";
+        b.fillRect(sx(BT.t[i]), 14, 1, 10);
+      }
+      D.timeline.events.forEach(e => {
+        b.fillStyle = /fault|collision|contact|error/.test(e.type) ? "#c62828" : "#2e7d32";
+        b.fillRect(sx(e.t) - 1, 2, 3, 11);
+      });
+    }
+    sctx.drawImage(stripBase, 0, 0);
     sctx.fillStyle = "#000"; sctx.fillRect(sx(t) - 1, 0, 2, strip.height);
   }
   strip.addEventListener("click", ev => {
@@ -335,7 +369,11 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
     return Object.keys(e).filter(k => k !== "t").map(k => k === "type" ? e[k] : k + "=" + e[k]).join(" ");
   }
   D.timeline.events.forEach(e => rows.push({ t: e.t, what: text(e) }));
-  D.timeline.bt.forEach(b => rows.push({ t: b[0], what: b[1] + ": " + b[2] + " " + b[3] + " \u2192 " + b[4] }));
+  for (let i = 0; i < BT.count; i++) {
+    const tree = trees[BT.tree[i]];
+    rows.push({ t: BT.t[i], what: tree.name + ": " + tree.nodes[BT.node[i]].path + " " +
+                statusNames[BT.from[i]] + " \u2192 " + statusNames[BT.to[i]] });
+  }
   rows.sort((a, b) => a.t - b.t);
   rows.forEach(r => {
     const tr = document.createElement("tr");
@@ -347,18 +385,64 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
     timeline.appendChild(tr);
     r.row = tr;
   });
-  function updateSide(t) {
-    rows.forEach(r => { r.row.classList.toggle("future", r.t > t + 1e-9); });
-    const status = new Map();
-    D.timeline.bt.forEach(b => { if (b[0] <= t + 1e-9) status.set(b[1] + ": " + b[2], b[4]); });
-    btTable.textContent = "";
-    [...status.keys()].sort().forEach(key => {
+  // Rows at or before t are shown normally, later ones greyed; only rows that cross t change.
+  let pastRows = rows.length;
+  function markFuture(t) {
+    let lo = 0, hi = rows.length;
+    while (lo < hi) { const mid = (lo + hi) >> 1; if (rows[mid].t > t + 1e-9) hi = mid; else lo = mid + 1; }
+    for (let i = lo; i < pastRows; i++) rows[i].row.classList.add("future");
+    for (let i = pastRows; i < lo; i++) rows[i].row.classList.remove("future");
+    pastRows = lo;
+  }
+  // The tree panel: every node of every tree, indented under its parent, with its status at t
+  // (the transitions up to t applied in order; scrubbing back starts over).
+  trees.forEach(tree => {
+    const head = document.createElement("tr");
+    head.className = "bt-tree";
+    const cell = document.createElement("td"); cell.colSpan = 2;
+    cell.textContent = tree.name + " (" + tree.nodes.length + " nodes, " + tree.recorded +
+      " transitions recorded of " + tree.raw + " status changes" +
+      (tree.dropped ? ", " + tree.dropped + " over the cap not recorded" : "") + ")";
+    head.appendChild(cell); btTable.appendChild(head);
+    tree.nodes.forEach(node => {
       const tr = document.createElement("tr");
-      const a = document.createElement("td"); a.textContent = key;
-      const b = document.createElement("td"); b.textContent = status.get(key);
-      b.className = "st-" + status.get(key);
+      tr.className = "bt-node"; tr.dataset.tree = tree.name; tr.dataset.uid = String(node.uid);
+      const a = document.createElement("td"); a.className = "bt-name";
+      a.style.paddingLeft = (4 + 12 * node.depth) + "px";
+      a.textContent = node.name;
+      if (node.id && node.id !== node.name) {
+        const id = document.createElement("small"); id.textContent = node.id; a.appendChild(id);
+      }
+      a.title = node.path;
+      const b = document.createElement("td"); b.className = "bt-status st-IDLE"; b.textContent = "IDLE";
       tr.appendChild(a); tr.appendChild(b); btTable.appendChild(tr);
+      node.cell = b; node.shown = 0;
     });
+  });
+  if (trees.length === 0) {
+    document.getElementById("bt-empty").textContent = "no behavior tree ran in this episode";
+  }
+  let applied = 0;
+  function treeStatus(t) {
+    if (applied > 0 && BT.t[applied - 1] > t + 1e-9) {
+      applied = 0;
+      trees.forEach(tree => tree.status.fill(0));
+    }
+    while (applied < BT.count && BT.t[applied] <= t + 1e-9) {
+      trees[BT.tree[applied]].status[BT.node[applied]] = BT.to[applied];
+      applied++;
+    }
+    trees.forEach(tree => tree.nodes.forEach((node, i) => {
+      const s = tree.status[i];
+      if (s === node.shown) return;
+      node.shown = s;
+      node.cell.textContent = statusNames[s];
+      node.cell.className = "bt-status st-" + statusNames[s];
+    }));
+  }
+  function updateSide(t) {
+    markFuture(t);
+    treeStatus(t);
     const est = estimate[frame];
     const locError = est ? "  localization error " +
       Math.hypot(est[0] - X[frame], est[1] - Y[frame]).toFixed(2) + " m" : "";
@@ -411,17 +495,25 @@ h2 { font-size: 13px; margin: 10px 0 4px; }
   const result = D.result;
   document.getElementById("title").textContent = D.title || "dmsnav replay";
   const info = document.getElementById("info");
-  [["scenario", result.scenario], ["system", result.system], ["seed", result.seed],
+  // The seed is a string in the data: a number would lose digits above 2^53 in JSON.parse.
+  [["scenario", result.scenario], ["system", result.system],
+   ["seed", D.seed !== undefined ? D.seed : String(result.seed)],
    ["outcome", result.outcome]].forEach(([k, v]) => {
     const span = document.createElement("span");
-    span.textContent = k + ": " + v;
+    span.appendChild(document.createTextNode(k + ": "));
+    const value = document.createElement("b");
+    value.id = "info-" + k;
+    value.textContent = v;
+    span.appendChild(value);
     if (k === "outcome") span.className = v === "success" ? "outcome-success" : "outcome-bad";
     info.appendChild(span);
   });
   strip.width = view.width;
   window.dmsnavReplay = { count: count, seek: seekFrame, frame: () => frame, play: setPlaying,
                           robot: i => [X[i], Y[i], TH[i]], estimate: i => estimate[i],
-                          scan: i => scan[i],
+                          scan: i => scan[i], time: () => (count > 0 ? T[frame] : 0),
+                          treeStatus: () => trees.map(tree => ({ name: tree.name,
+                            nodes: tree.nodes.map((n, i) => [n.path, statusNames[tree.status[i]]]) })),
                           bounds: [map.ox, map.oy, map.ox + worldW, map.oy + worldH] };
   seekFrame(0);
 })();

@@ -13,6 +13,7 @@
 #include "dmsnav/nav/nav_stack.hpp"
 #include "dmsnav/supervisor/supervisor.hpp"
 #include "dmsnav/supervisor/supervisor_params.hpp"
+#include "replay_trees.hpp"
 #include "std_stack_options.hpp"
 
 namespace dmsnav::eval {
@@ -69,7 +70,9 @@ class DmsSystem : public EpisodeSystem {
         stack_(withLayers(std::move(options), layers_), setup.bus, setup.executor),
         params_(readDmsParams(stack_.params(), report_)),
         pipeline_(setup.bus, params_.dynamic),
-        supervisor_(setup.bus, setup.executor, supervisorOptions(params_)) {
+        supervisor_(setup.bus, setup.executor, supervisorOptions(params_)),
+        trees_(setup.bus,
+               {{"navigator", &stack_.navigatorTree()}, {"supervisor", &supervisor_.tree()}}) {
     publishLayerGrids();
   }
 
@@ -137,6 +140,7 @@ class DmsSystem : public EpisodeSystem {
   DmsParams params_;
   dynamic::DynamicPipeline pipeline_;
   supervisor::Supervisor supervisor_;
+  BehaviorTreesOffer trees_;  // for a replay's recorder
 };
 
 }  // namespace

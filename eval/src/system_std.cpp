@@ -4,6 +4,7 @@
 #include "dmsnav/nav/nav_params.hpp"
 #include "dmsnav/nav/nav_stack.hpp"
 #include "dmsnav/nav/navigate_to_pose_client.hpp"
+#include "replay_trees.hpp"
 #include "std_stack_options.hpp"
 
 namespace dmsnav::eval {
@@ -14,7 +15,9 @@ namespace {
 class StdSystem : public EpisodeSystem {
  public:
   StdSystem(const SystemSetup& setup, nav::NavStackOptions options)
-      : stack_(options, setup.bus, setup.executor), client_(setup.bus) {}
+      : stack_(options, setup.bus, setup.executor),
+        client_(setup.bus),
+        trees_(setup.bus, {{"navigator", &stack_.navigatorTree()}}) {}
   void start(const std::optional<Pose2D>& goal) override {
     if (goal) client_.sendGoal(*goal);
   }
@@ -24,6 +27,7 @@ class StdSystem : public EpisodeSystem {
  private:
   nav::NavStack stack_;
   nav::NavigateToPoseClient client_;
+  BehaviorTreesOffer trees_;  // for a replay's recorder
 };
 
 }  // namespace

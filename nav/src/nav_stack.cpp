@@ -94,6 +94,7 @@ void NavStack::navigateToPose(const Pose2D& goal) { impl_->navigator.navigateToP
 void NavStack::cancel() { impl_->navigator.cancel(); }
 NavStatus NavStack::status() const { return impl_->navigator.status(); }
 std::string NavStack::abortReason() const { return impl_->navigator.abortReason(); }
+bt::Tree& NavStack::navigatorTree() { return impl_->navigator.tree(); }
 
 std::map<std::string, int> NavStack::recoveryCounts() const {
   std::map<std::string, int> out{

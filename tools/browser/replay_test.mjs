@@ -2,9 +2,13 @@
 // playwright-core, which downloads no browser) and checks that it plays:
 //   - no console errors, no uncaught exceptions, no request leaving file:/data:;
 //   - the canvas is not blank;
-//   - scrubbing the slider changes the frame and the picture; Play advances it; a layer toggles.
+//   - scrubbing the slider changes the frame and the picture; Play advances it; a layer toggles;
+//   - the behavior-tree panel lists the trees' nodes, each with a status, and follows the time:
+//     mid-episode the navigator's NavigateRecovery is RUNNING, and every node shows the status
+//     of its last transition at or before the cursor's time;
+//   - the header's seed is exactly SEED's digits (when SEED is set).
 // Usage: node replay_test.mjs REPLAY.html   (CHROMIUM=/path overrides the browser;
-// SCREENSHOT=file.png saves the page after scrubbing)
+// SCREENSHOT=file.png saves the page after scrubbing; SEED=digits the episode's seed)
 import { chromium } from "playwright-core";
 import fs from "node:fs";
 import os from "node:os";
@@ -107,6 +111,46 @@ try {
   check(after !== before, "scrubbing changes the picture");
 
   if (process.env.SCREENSHOT) await page.screenshot({ path: process.env.SCREENSHOT, fullPage: true });
+
+  // The tree panel at a time t mid-episode: every node has a row with a status badge, and the
+  // status is the one its last transition up to t (read back from the timeline rows) gave it.
+  await page.evaluate(() => window.dmsnavReplay.seek(Math.floor(window.dmsnavReplay.count / 2)));
+  const panel = await page.evaluate(() => {
+    const t = window.dmsnavReplay.time();
+    const nodes = [...document.querySelectorAll("#bt tr.bt-node")].map(tr => {
+      const cell = tr.querySelector("td.bt-status");
+      return { tree: tr.dataset.tree, name: tr.querySelector("td.bt-name").firstChild.textContent,
+               path: tr.querySelector("td.bt-name").title, status: cell.textContent,
+               badge: cell.className };
+    });
+    // Timeline rows read "tree: path FROM -> TO"; the last one at or before t sets the status.
+    const expected = new Map();
+    for (const tr of document.querySelectorAll("#timeline tr")) {
+      const time = Number(tr.cells[0].textContent), text = tr.cells[1].textContent;
+      const m = /^(\w+): (.*) (\w+) \u2192 (\w+)$/.exec(text);
+      if (m && time <= t + 0.005) expected.set(m[1] + "|" + m[2], m[4]);
+    }
+    return { t, nodes, expected: [...expected.entries()] };
+  });
+  const statuses = new Set(["IDLE", "RUNNING", "SUCCESS", "FAILURE", "SKIPPED"]);
+  check(panel.nodes.length > 10 && panel.nodes.every(n => statuses.has(n.status) &&
+                                                          n.badge.includes("st-" + n.status)),
+        `the tree panel lists ${panel.nodes.length} nodes at t = ${panel.t.toFixed(2)} s, each with a status badge`);
+  const recovery = panel.nodes.find(n => n.tree === "navigator" && n.name === "NavigateRecovery");
+  check(recovery && recovery.status === "RUNNING",
+        `mid-episode the navigator's NavigateRecovery is RUNNING (${recovery ? recovery.status : "missing"})`);
+  const shown = new Map(panel.nodes.map(n => [n.tree + "|" + n.path, n.status]));
+  const wrong = panel.expected.filter(([key, status]) => shown.get(key) !== status);
+  check(panel.expected.length > 0 && wrong.length === 0,
+        `the panel shows each node's last transition up to t (${panel.expected.length} nodes moved` +
+        (wrong.length ? `; wrong: ${wrong.slice(0, 3).map(w => w.join(" ")).join(", ")}` : "") + ")");
+  const active = panel.nodes.filter(n => n.status !== "IDLE").length;
+  check(active > 0, `some nodes are not IDLE at t (${active})`);
+
+  if (process.env.SEED) {
+    const seed = await page.evaluate(() => document.getElementById("info-seed").textContent);
+    check(seed === process.env.SEED, `the header shows the seed's exact digits (${seed})`);
+  }
 
   // Play from the start for a moment.
   await page.evaluate(() => window.dmsnavReplay.seek(0));

@@ -117,13 +117,33 @@ struct CostmapSnapshot {
   std::vector<uint8_t> data{};
 };
 
-/// A behavior-tree transition for the replay timeline.
+/// A behavior-tree transition for the replay timeline (replay_trees.hpp: one per node whose
+/// status changed from one instant of its tree to the next).
 struct TreeTransition {
   double t{0.0};
   std::string tree{};  ///< "navigator", "supervisor"
   std::string node{};  ///< node path
-  std::string from{};
+  std::string from{};  ///< IDLE, RUNNING, SUCCESS, FAILURE, SKIPPED
   std::string to{};
+  uint16_t uid{0};     ///< the node's uid in its tree (0: unknown)
+  std::string name{};  ///< the node's instance name
+};
+
+/// One node of a recorded tree.
+struct ReplayTreeNode {
+  uint16_t uid{0};
+  uint16_t parent{0};  ///< the parent's uid; 0 for the root
+  std::string name{};  ///< instance name
+  std::string id{};    ///< registration ID ("Sequence", "ComputePathToPose")
+  std::string path{};  ///< full path, as in TreeTransition::node
+};
+
+/// A behavior tree that ran in the episode, for the replay's tree panel.
+struct ReplayTree {
+  std::string name{};                   ///< "navigator", "supervisor"
+  std::vector<ReplayTreeNode> nodes{};  ///< in uid order (depth-first)
+  std::size_t raw_transitions{0};       ///< status changes the tree's nodes made
+  std::size_t dropped_transitions{0};   ///< transitions over the recorder's cap, not kept
 };
 
 struct ReplayData {
@@ -134,7 +154,8 @@ struct ReplayData {
   std::vector<double> pedestrian_radii{};
   std::vector<ReplayFrame> frames{};
   std::vector<CostmapSnapshot> costmaps{};
-  std::vector<TreeTransition> tree_transitions{};
+  std::vector<TreeTransition> tree_transitions{};  ///< every tree's, in time order
+  std::vector<ReplayTree> trees{};
   std::optional<Pose2D> goal{};
   EpisodeResult result{};
 };

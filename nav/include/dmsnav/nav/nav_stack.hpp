@@ -102,6 +102,9 @@ class NavStack {
   const Localization& localization() const;
   CostmapNode& localCostmap();
   CostmapNode& globalCostmap();
+  /// The navigator's behavior tree, for a status-change observer (bt::StatusChangeLogger; a
+  /// replay's). Observing it changes nothing the stack does.
+  bt::Tree& navigatorTree();
 
  private:
   struct Impl;
