@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "dmsnav/core/error.hpp"
@@ -80,17 +81,34 @@ double previousWallTime(const std::filesystem::path& dir) {
   }
 }
 
-/// With --resume the folder must hold the same campaign (same cells, seeds and systems).
+/// With --resume the folder must hold the same campaign (same suite, cells, systems and seed).
+/// The run counts may differ: `--runs N --resume` extends (or cuts) a campaign, since run r has
+/// the same seed whatever the count (docs/campaigns.md).
 void checkSamePlan(const std::filesystem::path& dir, const CampaignPlan& plan) {
   const std::filesystem::path file = campaignFile(dir);
   if (!std::filesystem::exists(file)) return;
   const CampaignPlan previous = readCampaignPlan(dir);
-  if (planToJson(previous) != planToJson(plan)) {
+  if (planIdentity(previous, false) != planIdentity(plan, false)) {
     throw InputError(file.string(), 0, "cells",
-                     "the campaign being resumed (same suite, runs, systems and seed)",
+                     "the campaign being resumed (same suite, scenarios, systems and seed)",
                      "a different campaign (suite " + previous.suite + ", " +
                          std::to_string(previous.tasks.size()) + " episodes)");
   }
+}
+
+/// The replays present in dir/replays for `results`, as report links.
+std::map<EpisodeKey, std::string> replayLinks(const std::filesystem::path& dir,
+                                              const std::vector<EpisodeResult>& results) {
+  std::map<EpisodeKey, std::string> links;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir / "replays", ec)) return links;
+  for (const EpisodeResult& result : results) {
+    const std::string name = replayFileName(result.scenario, result.system, result.seed);
+    if (std::filesystem::is_regular_file(dir / "replays" / name, ec)) {
+      links[{result.scenario, result.system, result.seed}] = "replays/" + name;
+    }
+  }
+  return links;
 }
 
 void writeCampaignJson(const std::filesystem::path& dir, const CampaignPlan& plan,
@@ -135,7 +153,25 @@ void writeCampaignReport(const std::filesystem::path& dir, const CampaignPlan& p
   const std::vector<PlotFile> plots = renderPlots(summary);
   if (!plots.empty()) std::filesystem::create_directories(dir / "plots");
   for (const PlotFile& plot : plots) writeText(dir / plot.name, plot.svg);
-  writeText(dir / "report.md", renderReport(summary, plots));
+  ReportLinks links;
+  links.replays = replayLinks(dir, canonical);
+  writeText(dir / "report.md", renderReport(summary, plots, links));
+}
+
+void rewriteCampaignReport(const std::filesystem::path& dir, const CampaignPlan& plan,
+                           std::vector<EpisodeResult> results) {
+  if (!std::filesystem::exists(campaignFile(dir))) return;  // not a campaign folder
+  Shard shard;
+  double wall_time = 0.0;
+  std::ifstream in(campaignFile(dir));
+  try {
+    const nlohmann::json json = nlohmann::json::parse(in);
+    wall_time = json.value("wall_time", 0.0);
+    shard = parseShard(json.value("shard", std::string("0/1")), processEnvironment());
+  } catch (const std::exception&) {
+    // An unreadable campaign.json: report a whole campaign with no recorded wall time.
+  }
+  writeCampaignReport(dir, plan, std::move(results), wall_time, shard);
 }
 
 CampaignRun runCampaign(const CampaignPlan& plan, const EpisodeFunction& episode,
@@ -157,17 +193,26 @@ CampaignRun runCampaign(const CampaignPlan& plan, const EpisodeFunction& episode
     done.insert({result.scenario, result.system, result.seed});
   }
   std::vector<std::size_t> todo;
-  std::size_t shard_total = 0;
-  for (const EpisodeTask* task : shardTasks(plan, options.shard)) {
-    ++shard_total;
+  const std::vector<const EpisodeTask*> shard_tasks = shardTasks(plan, options.shard);
+  std::set<EpisodeKey> owed;
+  for (const EpisodeTask* task : shard_tasks) {
+    owed.insert({task->scenario, task->system, task->seed});
     if (!done.count({task->scenario, task->system, task->seed})) todo.push_back(task->index);
+  }
+  // The kept episodes this shard owes, each once: what the progress line counts as done (a
+  // resumed file may hold duplicates, or runs beyond a --runs that shrank).
+  std::vector<EpisodeResult> kept_owed;
+  for (const EpisodeResult& result : kept.results) {
+    if (owed.erase({result.scenario, result.system, result.seed}) > 0) {
+      kept_owed.push_back(result);
+    }
   }
 
   CampaignRun run;
-  run.resumed = shard_total - todo.size();
+  run.resumed = shard_tasks.size() - todo.size();
   std::vector<EpisodeResult> all = kept.results;
   ResultsWriter writer(dir / "results.jsonl", kept.complete_bytes);
-  ProgressMeter progress(options.progress, shard_total, run.resumed, plan.systems);
+  ProgressMeter progress(options.progress, shard_tasks.size(), kept_owed, plan.systems);
   WorkerPoolOptions pool;
   pool.jobs = options.jobs > 0 ? options.jobs : onlineCores();
   pool.wall_limit_s = options.episode_wall_limit_s;

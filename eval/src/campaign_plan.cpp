@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/core/random.hpp"
 
 namespace dmsnav::eval {
 namespace {
@@ -93,6 +94,9 @@ void expandTasks(CampaignPlan& plan) {
 CampaignPlan buildPlan(const Suite& suite, const PlanOptions& options) {
   CampaignPlan plan;
   plan.suite = suite.name;
+  if (options.seed && !isValidSeed(*options.seed)) {
+    throw InputError("--seed", 0, "", kSeedExpectation, std::to_string(*options.seed));
+  }
   plan.base_seed = options.seed.value_or(suite.seed);
   chooseSystems(suite, options, plan);
   std::vector<const Scenario*> scenario_of_cell;
@@ -108,8 +112,11 @@ CampaignPlan buildPlan(const Suite& suite, const PlanOptions& options) {
         cell.variant = v;
         cell.base_name = entry.base_name;
         cell.vary_paths = varyPaths(entry);
+        cell.file = entry.file.string();
         for (std::size_t a = 0; a < entry.vary.size(); ++a) {
-          cell.vary_labels.push_back(entry.vary[a].labels[entry.variants[v].choice[a]]);
+          const std::size_t choice = entry.variants[v].choice[a];
+          cell.vary_labels.push_back(entry.vary[a].labels[choice]);
+          cell.vary_values.push_back(overrideValueText(entry.vary[a].values[choice]));
         }
         plan.cells.push_back(cell);
         scenario_of_cell.push_back(&entry.variants[v].scenario);
@@ -123,7 +130,7 @@ CampaignPlan buildPlan(const Suite& suite, const PlanOptions& options) {
 
 nlohmann::ordered_json planToJson(const CampaignPlan& plan) {
   nlohmann::ordered_json json;
-  json["format"] = "dmsnav-campaign-1";
+  json["format"] = kCampaignFormat;
   json["suite"] = plan.suite;
   json["seed"] = plan.base_seed;
   json["systems"] = plan.systems;
@@ -141,7 +148,20 @@ nlohmann::ordered_json planToJson(const CampaignPlan& plan) {
                              {"variant", cell.variant},
                              {"base_name", cell.base_name},
                              {"vary_paths", cell.vary_paths},
-                             {"vary_labels", cell.vary_labels}});
+                             {"vary_labels", cell.vary_labels},
+                             {"file", cell.file},
+                             {"vary_values", cell.vary_values}});
+  }
+  return json;
+}
+
+nlohmann::ordered_json planIdentity(const CampaignPlan& plan, bool with_runs) {
+  nlohmann::ordered_json json = planToJson(plan);
+  json.erase("episodes");
+  for (auto& cell : json["cells"]) {
+    cell.erase("file");
+    cell.erase("vary_values");
+    if (!with_runs) cell.erase("runs");
   }
   return json;
 }
@@ -149,8 +169,11 @@ nlohmann::ordered_json planToJson(const CampaignPlan& plan) {
 CampaignPlan planFromJson(const nlohmann::json& json, const std::string& file) {
   CampaignPlan plan;
   try {
-    if (json.at("format").get<std::string>() != "dmsnav-campaign-1") {
-      throw InputError(file, 0, "format", "dmsnav-campaign-1", json.at("format").dump());
+    if (json.at("format").get<std::string>() != kCampaignFormat) {
+      throw InputError(file, 0, "format",
+                       std::string(kCampaignFormat) +
+                           " (a campaign of an older dmsnav has other seeds: run it afresh)",
+                       json.at("format").dump());
     }
     plan.suite = json.at("suite").get<std::string>();
     plan.base_seed = json.at("seed").get<uint64_t>();
@@ -169,6 +192,8 @@ CampaignPlan planFromJson(const nlohmann::json& json, const std::string& file) {
       cell.base_name = item.at("base_name").get<std::string>();
       cell.vary_paths = item.at("vary_paths").get<std::vector<std::string>>();
       cell.vary_labels = item.at("vary_labels").get<std::vector<std::string>>();
+      cell.file = item.value("file", std::string());
+      cell.vary_values = item.value("vary_values", std::vector<std::string>());
       plan.cells.push_back(std::move(cell));
     }
   } catch (const nlohmann::json::exception& e) {

@@ -37,6 +37,10 @@ std::vector<const EpisodeResult*> choose(const std::vector<EpisodeResult>& resul
 
 }  // namespace
 
+std::string replayFileName(const std::string& scenario, const std::string& system, uint64_t seed) {
+  return fileSafe(scenario + "_" + system + "_" + std::to_string(seed)) + ".html";
+}
+
 ReplaySelection parseReplaySelection(const std::string& text) {
   if (text == "failures") return {ReplaySelection::Kind::kFailures, 0};
   if (text == "all") return {ReplaySelection::Kind::kAll, 0};
@@ -70,9 +74,7 @@ std::vector<std::filesystem::path> writeReplays(const CampaignPlan& plan,
   std::filesystem::create_directories(replays);
   auto path_of = [&](std::size_t index) {
     const EpisodeTask& task = plan.tasks[index];
-    return replays /
-           (fileSafe(task.scenario + "_" + task.system + "_" + std::to_string(task.seed)) +
-            ".html");
+    return replays / replayFileName(task.scenario, task.system, task.seed);
   };
   std::vector<std::filesystem::path> written;
   WorkerPoolOptions pool;
@@ -108,6 +110,7 @@ std::vector<std::filesystem::path> writeReplays(const CampaignPlan& plan,
       },
       pool);
   std::sort(written.begin(), written.end());
+  rewriteCampaignReport(dir, plan, results);
   return written;
 }
 

@@ -2,11 +2,11 @@
 
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
-#include <sstream>
 
+#include "dmsnav/core/command_line.hpp"
 #include "dmsnav/core/error.hpp"
+#include "dmsnav/core/output_path.hpp"
 #include "dmsnav/eval/merge.hpp"
 #include "dmsnav/eval/runner.hpp"
 #include "dmsnav/eval/suite.hpp"
@@ -24,80 +24,39 @@ struct EvalArgs {
   std::optional<std::string> replay{};
 };
 
-[[noreturn]] void badOption(const std::string& option, const std::string& expected,
-                            const std::string& found) {
-  throw InputError("command line", 0, option, expected, found);
-}
-
-/// Any uint64 (campaign seeds span the whole range).
-uint64_t seedValue(const std::string& option, const std::string& text) {
-  uint64_t out = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, out);
-  if (text.empty() || ec != std::errc() || ptr != end) {
-    badOption(option, "a non-negative integer below 2^64", text);
-  }
-  return out;
-}
-
-long long positive(const std::string& option, const std::string& text, long long max) {
-  if (text.empty() || text.size() > 18 ||
-      text.find_first_not_of("0123456789") != std::string::npos) {
-    badOption(option, "a non-negative integer", text);
-  }
-  const long long value = std::stoll(text);
-  if (value > max) badOption(option, "at most " + std::to_string(max), text);
-  return value;
-}
-
-std::vector<std::string> splitList(const std::string& option, const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
-    if (item.empty()) badOption(option, "a comma-separated list of names", text);
-    out.push_back(item);
-  }
-  if (out.empty()) badOption(option, "a comma-separated list of names", text);
-  return out;
-}
-
-EvalArgs parseEvalArgs(const std::vector<std::string>& args) {
+/// The eval options; `cli` keeps the texts it bound alive until they are converted.
+EvalArgs parseEvalArgs(CommandLine& cli, const std::vector<std::string>& args, std::ostream& out,
+                       bool& help_printed) {
+  std::vector<std::string> suite;
+  std::optional<std::string> runs, systems, jobs, seed, out_dir, shard, replay;
+  bool resume = false;
+  cli.positionals("SUITE", suite, 0, 1,
+                  "a suite file, or a built-in suite: thesis (default), table7, table9");
+  cli.option("--runs", runs, "N", "runs per cell, overriding the suite's (1 to 100000000)");
+  cli.option("--systems", systems, "A,B", "the systems, overriding the suite's (e.g. std,dms)");
+  cli.option("--jobs", jobs, "J", "worker processes (1 to 4096; default: every core)");
+  cli.option("--seed", seed, "S", "the base seed, overriding the suite's (0 to 2^53-1)");
+  cli.option("--out", out_dir, "DIR", "the output folder (default results/<suite>)");
+  cli.option("--shard", shard, "I/N|auto",
+             "run only shard I of N (auto: from SLURM_ARRAY_TASK_ID and _COUNT)");
+  cli.flag("--resume", resume, "keep DIR/results.jsonl and run only the episodes it lacks");
+  cli.option("--replay", replay, "failures|all|N", "write HTML replays of these episodes");
+  cli.footer(
+      "Writes DIR/results.jsonl, summary.json, report.md (docs/campaigns.md).\n"
+      "Exit codes: 0 the campaign ran (whatever the outcomes), 2 bad input, 1 internal error.\n"
+      "Example: dmsnav eval table9 --systems std,dms --runs 100 --out /tmp/t9");
   EvalArgs parsed;
-  bool suite_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) badOption(arg, "a value after " + arg, "the end of the line");
-      return args[++i];
-    };
-    if (arg == "--runs") {
-      const long long runs = positive(arg, value(), 100'000'000);
-      if (runs == 0) badOption(arg, "at least 1", "0");
-      parsed.plan.runs = static_cast<int>(runs);
-    } else if (arg == "--systems") {
-      parsed.plan.systems = splitList(arg, value());
-    } else if (arg == "--jobs") {
-      parsed.jobs = static_cast<int>(positive(arg, value(), 4096));
-    } else if (arg == "--seed") {
-      parsed.plan.seed = seedValue(arg, value());
-    } else if (arg == "--out") {
-      parsed.out = value();
-    } else if (arg == "--shard") {
-      parsed.shard = value();
-    } else if (arg == "--resume") {
-      parsed.resume = true;
-    } else if (arg == "--replay") {
-      parsed.replay = value();
-    } else if (arg.rfind("--", 0) == 0) {
-      badOption(arg, "one of --runs --systems --jobs --seed --out --shard --resume --replay", arg);
-    } else if (suite_given) {
-      badOption(arg, "one suite", "a second one: " + arg);
-    } else {
-      parsed.suite = arg;
-      suite_given = true;
-    }
-  }
+  help_printed = !cli.parse(args, out);
+  if (help_printed) return parsed;
+  if (!suite.empty()) parsed.suite = suite.front();
+  if (runs) parsed.plan.runs = static_cast<int>(cli.integer("--runs", *runs, 1, 100'000'000));
+  if (systems) parsed.plan.systems = cli.list("--systems", *systems);
+  if (jobs) parsed.jobs = static_cast<int>(cli.integer("--jobs", *jobs, 1, 4096));
+  if (seed) parsed.plan.seed = cli.seed("--seed", *seed);
+  if (out_dir) parsed.out = *out_dir;
+  if (shard) parsed.shard = *shard;
+  parsed.resume = resume;
+  parsed.replay = replay;
   return parsed;
 }
 
@@ -139,16 +98,33 @@ void printClosing(std::ostream& out, const CampaignPlan& plan, const CampaignRun
   }
 }
 
+/// The campaign layer names an option where a file would be (`--shard`, `--systems`): said here as
+/// every command-line mistake is said, `dmsnav eval: --shard: expected ..., got ...`.
+template <typename Body>
+auto asOptionError(Body body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    if (e.file().rfind("--", 0) != 0) throw;
+    throw InputError("dmsnav eval", 0, e.file(), e.expected(), e.found());
+  }
+}
+
 int evalMain(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
              const CommandEnvironment& environment) {
-  EvalArgs parsed = parseEvalArgs(args);
+  CommandLine cli("dmsnav eval", "[SUITE] [options]",
+                  "Runs a campaign of seeded episodes: every cell of SUITE, every system, N runs.");
+  bool help_printed = false;
+  EvalArgs parsed = parseEvalArgs(cli, args, out, help_printed);
+  if (help_printed) return 0;
   parsed.plan.known_systems =
       environment.known_systems.empty() ? knownSystems() : environment.known_systems;
-  const Shard shard = parsed.shard.empty() ? Shard{} : parseShard(parsed.shard, environment.env);
-  const ReplaySelection replay =
-      parsed.replay ? parseReplaySelection(*parsed.replay) : ReplaySelection{};
+  const Shard shard = asOptionError(
+      [&] { return parsed.shard.empty() ? Shard{} : parseShard(parsed.shard, environment.env); });
+  const ReplaySelection replay = asOptionError(
+      [&] { return parsed.replay ? parseReplaySelection(*parsed.replay) : ReplaySelection{}; });
   const Suite suite = loadSuiteFile(suitePath(parsed.suite, environment));
-  const CampaignPlan plan = buildPlan(suite, parsed.plan);
+  const CampaignPlan plan = asOptionError([&] { return buildPlan(suite, parsed.plan); });
   if (plan.tasks.empty()) {
     throw InputError(suite.file.string(), 0, "systems", "at least one system this build can run",
                      "none");
@@ -160,6 +136,8 @@ int evalMain(const std::vector<std::string>& args, std::ostream& out, std::ostre
   options.resume = parsed.resume;
   options.progress.stream = &err;
   options.progress.tty = environment.progress_tty;
+  // Checked before the first episode: a campaign of hours must not end in "cannot write".
+  requireWritableFolder(options.out_dir, "--out");
   if (!parsed.resume && std::filesystem::exists(options.out_dir / "results.jsonl")) {
     err << "note: starting " << (options.out_dir / "results.jsonl").string()
         << " afresh (pass --resume to keep its episodes)\n";
@@ -172,18 +150,19 @@ int evalMain(const std::vector<std::string>& args, std::ostream& out, std::ostre
 }
 
 int mergeMain(const std::vector<std::string>& args, std::ostream& out) {
-  std::vector<std::filesystem::path> dirs;
-  std::filesystem::path out_dir = "merged";
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) badOption("--out", "a folder after --out", "the end of the line");
-      out_dir = args[++i];
-    } else if (args[i].rfind("--", 0) == 0) {
-      badOption(args[i], "campaign folders and --out DIR", args[i]);
-    } else {
-      dirs.emplace_back(args[i]);
-    }
-  }
+  CommandLine cli("dmsnav merge", "DIR... [--out DIR]",
+                  "Combines the folders of a sharded (or resumed) campaign into one report.");
+  std::vector<std::string> folders;
+  std::optional<std::string> out_text;
+  cli.positionals("DIR", folders, 1, 0, "campaign folders (each with campaign.json)");
+  cli.option("--out", out_text, "DIR", "the merged folder (default merged)");
+  cli.footer(
+      "Exit codes: 0 merged, 2 bad input, 1 internal error.\n"
+      "Example: dmsnav merge shard_0 shard_1 shard_2 --out all");
+  if (!cli.parse(args, out)) return 0;
+  const std::vector<std::filesystem::path> dirs(folders.begin(), folders.end());
+  const std::filesystem::path out_dir = out_text.value_or("merged");
+  requireWritableFolder(out_dir, "--out");
   const MergedCampaign merged = mergeCampaigns(dirs);
   writeMergedCampaign(merged, out_dir);
   out << "dmsnav merge: " << merged.results.size() << " of " << merged.plan.tasks.size()
@@ -194,14 +173,14 @@ int mergeMain(const std::vector<std::string>& args, std::ostream& out) {
 }
 
 template <typename Body>
-int guarded(std::ostream& err, const char* command, Body body) {
+int guarded(std::ostream& err, Body body) {
   try {
     return body();
   } catch (const InputError& e) {
-    err << "dmsnav " << command << ": " << e.what() << "\n";
+    printError(err, e);
     return 2;
   } catch (const std::exception& e) {
-    err << "dmsnav " << command << ": internal error: " << e.what() << "\n";
+    printInternalError(err, e);
     return 1;
   }
 }
@@ -222,11 +201,11 @@ int runEvalCommand(const std::vector<std::string>& args, std::ostream& out, std:
 
 int runEvalCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                    const CommandEnvironment& environment) {
-  return guarded(err, "eval", [&] { return evalMain(args, out, err, environment); });
+  return guarded(err, [&] { return evalMain(args, out, err, environment); });
 }
 
 int runMergeCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  return guarded(err, "merge", [&] { return mergeMain(args, out); });
+  return guarded(err, [&] { return mergeMain(args, out); });
 }
 
 }  // namespace dmsnav::eval

@@ -32,7 +32,7 @@ MergedCampaign mergeCampaigns(const std::vector<std::filesystem::path>& dirs) {
     CampaignPlan plan = readCampaignPlan(dirs[i]);
     if (i == 0) {
       merged.plan = std::move(plan);
-    } else if (planToJson(plan) != planToJson(merged.plan)) {
+    } else if (planIdentity(plan, true) != planIdentity(merged.plan, true)) {
       throw InputError(
           (dirs[i] / "campaign.json").string(), 0, "cells",
           "the same campaign as " + (dirs[0] / "campaign.json").string(),

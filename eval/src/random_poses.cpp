@@ -1,5 +1,6 @@
 #include "random_poses.hpp"
 
+#include <cstdio>
 #include <vector>
 
 #include "dmsnav/core/error.hpp"
@@ -69,11 +70,11 @@ struct Sampler {
 };
 
 [[noreturn]] void noPose(const Scenario& s, const std::string& what) {
-  throw InputError(s.file.string(), 0, "random_poses",
-                   "a map with room for " + what + " (clearance " +
-                       std::to_string(s.random_poses.clearance) + " m, min_distance " +
-                       std::to_string(s.random_poses.min_distance) + " m)",
-                   "no free, reachable cell qualifies");
+  char numbers[96];
+  std::snprintf(numbers, sizeof numbers, " (clearance %g m, min_distance %g m)",
+                s.random_poses.clearance, s.random_poses.min_distance);
+  throw InputError(s.file.string(), s.random_poses.line, "random_poses",
+                   "a map with room for " + what + numbers, "no free, reachable cell qualifies");
 }
 
 std::optional<Pose2D> drawGoal(const Sampler& sampler, Rng& rng, const Pose2D& start) {

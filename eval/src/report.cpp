@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace dmsnav::eval {
@@ -272,12 +273,97 @@ void writeCells(std::ostream& out, const CampaignSummary& summary) {
   out << "\n";
 }
 
+const CampaignCell* cellOf(const CampaignSummary& summary, const std::string& scenario,
+                           const std::string& system) {
+  const CellSummary* cell = findCell(summary, scenario, system);
+  return cell == nullptr ? nullptr : &cell->cell;
+}
+
+std::string commandCell(const CampaignCell* cell, uint64_t seed) {
+  return cell == nullptr ? std::string("–") : "`" + rerunCommand(*cell, seed) + "`";
+}
+
+std::string replayCell(const ReportLinks& links, const EpisodeKey& key) {
+  auto it = links.replays.find(key);
+  return it == links.replays.end() ? std::string("–") : "[replay](" + it->second + ")";
+}
+
+void writeRerun(std::ostream& out, const CampaignSummary& summary) {
+  if (summary.cells.empty()) return;
+  out << "## Rerunning an episode\n\n"
+      << "Any episode reruns alone, bit for bit, with `dmsnav run` and the seed from its line in "
+         "results.jsonl (run r of a cell has the seed deriveSeed(base seed "
+      << summary.base_seed
+      << ", entry, variant, r), the same for every system). A varied cell is its scenario file "
+         "with the varied values set (`--set`, the suite's `vary:` code path, which also names "
+         "the scenario after the values); nothing else of a suite entry (its `runs`) changes an "
+         "episode. The first run of each cell:\n\n"
+      << "| scenario | system | run 0 |\n|---|---|---|\n";
+  for (const CellSummary& cell : summary.cells) {
+    const uint64_t seed =
+        episodeSeed(summary.base_seed, cell.cell.entry, cell.cell.variant, std::size_t{0});
+    out << "| " << cell.cell.scenario << " | " << cell.cell.system << " | "
+        << commandCell(&cell.cell, seed) << " |\n";
+  }
+  out << "\n";
+}
+
+void writeFailures(std::ostream& out, const CampaignSummary& summary, const ReportLinks& links) {
+  std::vector<std::size_t> listed(summary.cells.size(), 0);
+  std::vector<std::size_t> unlisted(summary.cells.size(), 0);
+  std::set<EpisodeKey> shown;
+  std::ostringstream rows;
+  for (const EpisodeRef& failure : summary.failures) {
+    const CampaignCell& cell = summary.cells[failure.cell].cell;
+    const EpisodeKey key{cell.scenario, cell.system, failure.seed};
+    if (listed[failure.cell] >= kListedFailuresPerCell && !links.replays.count(key)) {
+      ++unlisted[failure.cell];
+      continue;
+    }
+    ++listed[failure.cell];
+    shown.insert(key);
+    rows << "| " << cell.scenario << " | " << cell.system << " | " << failure.run << " | "
+         << failure.seed << " | " << outcomeName(failure.outcome) << " | "
+         << commandCell(&cell, failure.seed) << " | " << replayCell(links, key) << " |\n";
+  }
+  std::ostringstream replayed;
+  for (const auto& [key, link] : links.replays) {
+    if (shown.count(key)) continue;
+    replayed << "| " << key.scenario << " | " << key.system << " | " << key.seed << " | "
+             << commandCell(cellOf(summary, key.scenario, key.system), key.seed) << " | [replay]("
+             << link << ") |\n";
+  }
+  if (!rows.str().empty()) {
+    out << "## Failed episodes\n\n"
+        << "Every episode whose outcome is not success (at most " << kListedFailuresPerCell
+        << " per cell, and every one with a replay; all are in results.jsonl), the command that "
+           "reruns it and its replay when `--replay` wrote one.\n\n"
+        << "| scenario | system | run | seed | outcome | rerun | replay |\n"
+        << "|---|---|---|---|---|---|---|\n"
+        << rows.str() << "\n";
+    for (std::size_t c = 0; c < summary.cells.size(); ++c) {
+      if (unlisted[c] == 0) continue;
+      out << "- " << summary.cells[c].cell.scenario << " / " << summary.cells[c].cell.system << ": "
+          << unlisted[c] << " more failed episodes in results.jsonl\n";
+    }
+    if (std::find_if(unlisted.begin(), unlisted.end(), [](std::size_t n) { return n > 0; }) !=
+        unlisted.end()) {
+      out << "\n";
+    }
+  }
+  if (!replayed.str().empty()) {
+    out << "## Other replayed episodes\n\n"
+        << "| scenario | system | seed | rerun | replay |\n|---|---|---|---|---|\n"
+        << replayed.str() << "\n";
+  }
+}
+
 void writeErrors(std::ostream& out, const CampaignSummary& summary) {
   if (summary.errors.empty()) return;
   constexpr std::size_t kShown = 50;
   out << "## Episodes that ended in `error`\n\n"
-      << "Each can be rerun alone with `dmsnav run SCENARIO --system SYSTEM --seed SEED`.\n\n"
-      << "| scenario | system | seed | message |\n|---|---|---|---|\n";
+      << "Each can be rerun alone with the command beside it.\n\n"
+      << "| scenario | system | seed | message | rerun |\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < summary.errors.size() && i < kShown; ++i) {
     const EpisodeResult& error = summary.errors[i];
     std::string message = error.error_message;
@@ -285,7 +371,8 @@ void writeErrors(std::ostream& out, const CampaignSummary& summary) {
       if (c == '|' || c == '\n') c = ' ';
     }
     out << "| " << error.scenario << " | " << error.system << " | " << error.seed << " | "
-        << message << " |\n";
+        << message << " | "
+        << commandCell(cellOf(summary, error.scenario, error.system), error.seed) << " |\n";
   }
   if (summary.errors.size() > kShown) {
     out << "\n…and " << summary.errors.size() - kShown << " more in summary.json.\n";
@@ -319,7 +406,35 @@ std::string formatRate(int count, int trials) {
          percent(interval->high) + "]";
 }
 
-std::string renderReport(const CampaignSummary& summary, const std::vector<PlotFile>& plots) {
+namespace {
+
+// A word the shell passes through unchanged, or the word in single quotes ([*] is a glob).
+std::string shellWord(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                          "0123456789_-.,/:=+@%") == std::string::npos;
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string rerunCommand(const CampaignCell& cell, uint64_t seed) {
+  std::string out =
+      "dmsnav run " + (cell.file.empty() ? std::string("SCENARIO") : shellWord(cell.file));
+  for (std::size_t a = 0; a < cell.vary_paths.size(); ++a) {
+    const std::string& value = a < cell.vary_values.size()   ? cell.vary_values[a]
+                               : a < cell.vary_labels.size() ? cell.vary_labels[a]
+                                                             : std::string();
+    out += " --set " + shellWord(cell.vary_paths[a] + "=" + value);
+  }
+  return out + " --system " + shellWord(cell.system) + " --seed " + std::to_string(seed);
+}
+
+std::string renderReport(const CampaignSummary& summary, const std::vector<PlotFile>& plots,
+                         const ReportLinks& links) {
   std::ostringstream out;
   writeHeader(out, summary);
   writeTable7(out, summary, table9Profiles(summary));
@@ -332,6 +447,8 @@ std::string renderReport(const CampaignSummary& summary, const std::vector<PlotF
     }
   }
   writeCells(out, summary);
+  writeRerun(out, summary);
+  writeFailures(out, summary, links);
   writeErrors(out, summary);
   return out.str();
 }

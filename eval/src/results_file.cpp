@@ -35,7 +35,9 @@ ResultsFileContents readResultsFile(const std::filesystem::path& file) {
     contents.complete_bytes = start;
     if (line.empty()) continue;
     try {
-      contents.results.push_back(episodeFromJson(nlohmann::json::parse(line)));
+      // Order-preserving parse: `dmsnav merge` writes the episodes it read, and must write the
+      // lines they came from, not their expectations and event fields sorted by key.
+      contents.results.push_back(episodeFromJson(nlohmann::ordered_json::parse(line)));
     } catch (const nlohmann::json::exception& e) {
       throw InputError(file.string(), line_number, "", "one episode as JSON per line", e.what());
     } catch (const InputError& e) {

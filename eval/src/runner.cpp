@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -192,28 +193,86 @@ ReplayData replayHeader(const Scenario& scenario, const std::string& system, uin
   return replay;
 }
 
+/// Everything an episode is made of, built in the order a run builds it: poses, world, bus,
+/// simulator, observer, system. `dmsnav validate` builds the same and steps no time.
+struct BuiltEpisode {
+  EpisodePoses poses;
+  sim::WorldConfig world;
+  Bus bus{};
+  Executor executor{bus};
+  sim::Simulation sim;
+  EpisodeObserver observer;
+  std::unique_ptr<EpisodeSystem> system;
+
+  BuiltEpisode(const Scenario& scenario, const SystemRegistry& systems, const std::string& name,
+               uint64_t seed)
+      : poses(resolvePoses(scenario, seed)),
+        world(worldOf(scenario, poses, seed)),
+        sim(world, bus, executor),
+        observer(bus, sim, poses.goal),
+        system(systems.make(name, {scenario, seed, bus, executor})) {}
+
+  static sim::WorldConfig worldOf(const Scenario& scenario, const EpisodePoses& poses,
+                                  uint64_t seed) {
+    sim::WorldConfig world = scenario.world;
+    world.robot.start = poses.start;
+    world.seed = seed;
+    return world;
+  }
+};
+
+/// BuiltEpisode, with the scenario named in an error that names no file (a system's or the
+/// simulator's own check of what the scenario asked for).
+BuiltEpisode buildEpisode(const Scenario& scenario, const SystemRegistry& systems,
+                          const std::string& name, uint64_t seed) {
+  try {
+    return BuiltEpisode(scenario, systems, name, seed);
+  } catch (const InputError& e) {
+    if (!e.file().empty()) throw;
+    throw InputError(scenario.file.string(), e.line(), e.field(),
+                     e.expected() + " (system " + name + ")", e.found());
+  }
+}
+
+constexpr int kStepsPerSecond = 100;  // kStep is 10 ms
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string formatSeconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", seconds);
+  return text;
+}
+
 }  // namespace
 
 std::vector<std::string> knownSystems() { return SystemRegistry::withBuiltins().names(); }
 
+void checkEpisodeBuilds(const Scenario& scenario, uint64_t seed) {
+  const SystemRegistry systems = SystemRegistry::withBuiltins();
+  for (const std::string& name : systems.names()) {
+    const BuiltEpisode built = buildEpisode(scenario, systems, name, seed);
+  }
+}
+
 EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint64_t seed,
                       const RunOptions& options) {
-  // Wall time brackets the whole episode and is never read inside it (determinism, SPEC 2.1).
+  // Wall time brackets the whole episode and is never read inside it (determinism, SPEC 2.1),
+  // but for a wall limit the user asked for.
   const auto wall_start = std::chrono::steady_clock::now();
   const SystemRegistry builtins =
       options.systems == nullptr ? SystemRegistry::withBuiltins() : SystemRegistry{};
   const SystemRegistry& systems = options.systems != nullptr ? *options.systems : builtins;
   systems.require(system);
-  const EpisodePoses poses = resolvePoses(scenario, seed);
-  sim::WorldConfig world = scenario.world;
-  world.robot.start = poses.start;
-  world.seed = seed;
-
-  Bus bus;
-  Executor executor(bus);
-  sim::Simulation sim(world, bus, executor);
-  EpisodeObserver observer(bus, sim, poses.goal);
-  std::unique_ptr<EpisodeSystem> sys = systems.make(system, {scenario, seed, bus, executor});
+  BuiltEpisode built = buildEpisode(scenario, systems, system, seed);
+  const EpisodePoses& poses = built.poses;
+  Bus& bus = built.bus;
+  Executor& executor = built.executor;
+  sim::Simulation& sim = built.sim;
+  EpisodeObserver& observer = built.observer;
+  const std::unique_ptr<EpisodeSystem>& sys = built.system;
   std::optional<ReplayRecorder> recorder;
   if (options.record_replay) recorder.emplace(bus, sim, options.replay_frame_period);
   publishMapAndInitialPose(bus, scenario, poses.start);
@@ -223,9 +282,18 @@ EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint6
   const Time limit = Time::fromSeconds(scenario.time_limit);
   Time now{};
   if (recorder) recorder->step(now);
+  bool wall_limit_reached = false;
+  int steps = 0;
   while (now < limit) {
     now = std::min(now + kStep, limit);
     executor.runUntil(now);
+    if (++steps % kStepsPerSecond == 0) {
+      if (options.on_progress) options.on_progress(now.seconds(), scenario.time_limit);
+      if (options.wall_limit > 0.0 && secondsSince(wall_start) > options.wall_limit) {
+        wall_limit_reached = true;
+        break;
+      }
+    }
     observer.step(now, sys->status() == SystemStatus::kCancelled);
     if (recorder) recorder->step(now);
     maybeCrash(scenario, now);
@@ -253,12 +321,19 @@ EpisodeRun runEpisode(const Scenario& scenario, const std::string& system, uint6
   result.metrics = metricsOf(scenario, sim, *sys, progress, poses, result.events, observer);
   result.trajectory_hash = sim.trajectoryHash();
   judgeCountings(result, progress.reason == EndReason::kCollision);
+  if (wall_limit_reached) {
+    result.outcome = Outcome::kError;
+    char limit_text[32];
+    std::snprintf(limit_text, sizeof limit_text, "%g", options.wall_limit);
+    result.error_message = std::string("stopped by the wall-clock limit of ") + limit_text +
+                           " s at " + formatSeconds(now.seconds()) + " s of " +
+                           formatSeconds(scenario.time_limit) + " s simulated";
+  }
   if (recorder) {
     run.replay = replayHeader(scenario, system, seed, sim, poses);
     recorder->finish(*run.replay);
   }
-  result.metrics.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result.metrics.wall_time = secondsSince(wall_start);
   if (run.replay) run.replay->result = result;
   return run;
 }

@@ -156,6 +156,22 @@ void parseWorldParts(const YamlNode& root, const std::filesystem::path& base, Sc
 
 }  // namespace
 
+namespace {
+
+// The simulator's world is axis-aligned with the map (sim/src/world.cpp): a rotated origin is
+// refused here, with the map file and its `origin:` line, so that `validate` refuses it too.
+void requireAxisAlignedMap(const std::filesystem::path& map_file) {
+  const YamlNode map_yaml = loadYamlFile(map_file);
+  const double yaw = map_yaml["origin"].asDoubles(3)[2];
+  if (yaw != 0.0) {
+    throw InputError(map_file.string(), map_yaml.keyLine("origin"), "origin",
+                     "a map origin with yaw 0 (dmsnav's worlds are axis-aligned with the map)",
+                     map_yaml["origin"].text());
+  }
+}
+
+}  // namespace
+
 Scenario loadScenarioYaml(const YamlNode& root, const std::filesystem::path& file) {
   if (!root.isMap()) root.fail("a scenario (a mapping with name, map, robot, ...)");
   root.expectKeys(kTopLevelKeys);
@@ -166,6 +182,7 @@ Scenario loadScenarioYaml(const YamlNode& root, const std::filesystem::path& fil
   if (s.name.empty()) root["name"].fail("a non-empty name");
   s.map_file = resolveExistingFile(root["map"], base);
   s.world.map = loadMap(s.map_file);
+  requireAxisAlignedMap(s.map_file);
   parseRobot(root["robot"], s);
   s.world.robot.start = s.start.pose;
   if (auto n = root.get("goal"); n && !n->isNull()) s.goal = parsePoseSpec(*n);
@@ -184,6 +201,9 @@ Scenario loadScenarioYaml(const YamlNode& root, const std::filesystem::path& fil
   if (auto n = root.get("params")) s.params_file = resolveExistingFile(*n, base);
   if (auto n = root.get("tree")) s.tree_file = resolveExistingFile(*n, base);
   if (auto n = root.get("random_poses")) parseRandomPoses(*n, s.random_poses);
+  s.random_poses.line = root.has("random_poses")     ? root.keyLine("random_poses")
+                        : (s.goal && s.goal->random) ? root.keyLine("goal")
+                                                     : root.keyLine("robot");
   if (auto n = root.get("debug")) parseDebug(*n, s);
   checkAgainstMap(root, s);
   return s;

@@ -48,7 +48,12 @@ void parseTrajectory(const YamlNode& node, const std::filesystem::path& base,
   try {
     samples = sim::loadTrajectoryFile(file.string(), id, frame_rate);
   } catch (const InputError& e) {
-    // The trajectory file's own line is the useful one; say which scenario field led there.
+    // A whole-file mistake (the id is not in it) is the scenario's `id:`; otherwise the
+    // trajectory file's own line is the useful one, with the scenario field that led there.
+    if (e.line() == 0 && e.field() == "id") {
+      throw InputError(node.file(), node["id"].line(), node["id"].path(),
+                       e.expected() + " " + file.string(), e.found());
+    }
     throw InputError(e.file(), e.line(), e.field().empty() ? node.path() : e.field(),
                      e.expected() + " (from " + node.file() + ":" + std::to_string(node.line()) +
                          " " + node.path() + ")",

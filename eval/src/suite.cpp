@@ -51,20 +51,17 @@ std::vector<std::vector<std::size_t>> cartesianChoices(const std::vector<VaryAxi
 
 SuiteVariant loadVariant(const SuiteEntry& entry, const std::vector<std::size_t>& choice,
                          const std::string& suite_file) {
-  // Reload the document for every variant: yaml-cpp nodes share data, and a fresh load keeps the
-  // line numbers of everything the sweep did not touch.
-  YamlNode doc = loadYamlFile(entry.file);
-  SuiteVariant variant;
-  variant.choice = choice;
-  variant.name = entry.base_name;
-  YAML::Node root = doc.raw();
+  // The same loader as `dmsnav run --set`, so the report's rerun command is this variant.
+  std::vector<ScenarioOverride> overrides;
   for (std::size_t a = 0; a < entry.vary.size(); ++a) {
     const VaryAxis& axis = entry.vary[a];
-    applyVary(root, axis.path, YAML::Clone(axis.values[choice[a]]), suite_file, axis.line);
-    variant.name += "_" + axis.labels[choice[a]];
+    overrides.push_back(
+        {axis.path, axis.values[choice[a]], suite_file, axis.line, "vary." + axis.path});
   }
-  if (!entry.vary.empty()) root["name"] = variant.name;
-  variant.scenario = loadScenarioYaml(doc, entry.file);
+  SuiteVariant variant;
+  variant.choice = choice;
+  variant.scenario = loadScenarioFile(entry.file, overrides);
+  variant.name = variant.scenario.name;
   return variant;
 }
 
@@ -73,7 +70,11 @@ SuiteEntry loadEntry(const YamlNode& node, const std::filesystem::path& suite_fi
   node.expectKeys({"file", "runs", "vary"});
   SuiteEntry entry;
   entry.line = node.line();
-  entry.file = resolveBeside(suite_file, node["file"].asString());
+  const YamlNode file = node["file"];
+  entry.file = resolveBeside(suite_file, file.asString());
+  if (!std::filesystem::is_regular_file(entry.file)) {
+    file.fail("an existing scenario file", entry.file.string() + " (not found)");
+  }
   if (auto runs = node.get("runs")) {
     entry.runs = static_cast<int>(runs->asIntIn(1, 100'000'000));
   } else if (default_runs) {
@@ -90,6 +91,14 @@ SuiteEntry loadEntry(const YamlNode& node, const std::filesystem::path& suite_fi
     entry.variants.push_back(loadVariant(entry, choice, suite_file.string()));
   }
   return entry;
+}
+
+// Seeds above 2^53 lose digits in JSON readers that hold numbers as doubles (random.hpp).
+uint64_t seedOf(const YamlNode& node) {
+  const std::optional<uint64_t> seed =
+      node.isScalar() ? parseSeed(node.raw().Scalar()) : std::nullopt;
+  if (!seed) node.fail(kSeedExpectation, node.isScalar() ? node.raw().Scalar() : node.text());
+  return *seed;
 }
 
 void checkUniqueNames(const Suite& suite, const YamlNode& scenarios) {
@@ -169,7 +178,7 @@ Suite loadSuiteYaml(const YamlNode& root, const std::filesystem::path& file) {
   }
   std::optional<int> runs;
   if (auto r = root.get("runs")) runs = static_cast<int>(r->asIntIn(1, 100'000'000));
-  if (auto s = root.get("seed")) suite.seed = static_cast<uint64_t>(s->asIntIn(0, INT64_MAX));
+  if (auto s = root.get("seed")) suite.seed = seedOf(*s);
   const YamlNode scenarios = root["scenarios"];
   if (scenarios.items().empty()) scenarios.fail("a non-empty list of scenarios");
   for (const YamlNode& item : scenarios.items()) {

@@ -176,6 +176,7 @@ std::vector<EpisodeResult> canonicalResults(const CampaignPlan& plan,
 CampaignSummary summarize(const CampaignPlan& plan, const std::vector<EpisodeResult>& results) {
   CampaignSummary summary;
   summary.suite = plan.suite;
+  summary.base_seed = plan.base_seed;
   summary.expected_episodes = plan.tasks.size();
   summary.episodes = results.size();
   summary.skipped = plan.skipped;
@@ -184,12 +185,21 @@ CampaignSummary summarize(const CampaignPlan& plan, const std::vector<EpisodeRes
     summary.cells.push_back(CellSummary{plan.cells[c]});
     cell_of[{plan.cells[c].scenario, plan.cells[c].system}] = c;
   }
+  std::map<EpisodeKey, std::size_t> run_of;
+  for (const EpisodeTask& task : plan.tasks) {
+    run_of.emplace(EpisodeKey{task.scenario, task.system, task.seed}, task.run);
+  }
   std::vector<CellValues> values(plan.cells.size());
   for (const EpisodeResult& result : results) {
     auto it = cell_of.find({result.scenario, result.system});
     if (it == cell_of.end()) continue;
     accumulate(summary.cells[it->second], values[it->second], result);
     if (result.outcome == Outcome::kError) summary.errors.push_back(result);
+    if (result.outcome != Outcome::kSuccess) {
+      auto run = run_of.find({result.scenario, result.system, result.seed});
+      summary.failures.push_back(
+          {it->second, run == run_of.end() ? 0 : run->second, result.seed, result.outcome});
+    }
   }
   for (std::size_t c = 0; c < plan.cells.size(); ++c) {
     CellSummary& cell = summary.cells[c];

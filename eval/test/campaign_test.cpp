@@ -253,6 +253,84 @@ TEST(Campaign, ProgressRedrawsOneLineOnATerminal) {
   EXPECT_NE(progress.str().find("ep/s"), std::string::npos);
 }
 
+CampaignPlan plannedRuns(int runs) {
+  return makePlan("extend", {{"a", "std", runs}, {"a", "dms", runs}, {"b", "std", runs}});
+}
+
+// docs/campaigns.md: seeds depend on the run index only, so `--runs N --resume` extends a
+// finished campaign, and the result is the campaign run with N runs from the start.
+TEST(Campaign, ResumingWithMoreRunsExtendsToAFreshCampaignsResults) {
+  const auto dir = freshDir("extend");
+  runCampaign(plannedRuns(3), fakeEpisode(), optionsFor(dir, 2));
+  CampaignOptions resume = optionsFor(dir, 2);
+  resume.resume = true;
+  const CampaignRun run = runCampaign(plannedRuns(7), fakeEpisode(), resume);
+  EXPECT_EQ(run.resumed, 9u);
+  EXPECT_EQ(run.ran, 12u);
+  const auto fresh = freshDir("extend_fresh");
+  runCampaign(plannedRuns(7), fakeEpisode(), optionsFor(fresh, 1));
+  EXPECT_EQ(testing::normalisedResults(dir / "results.jsonl"),
+            testing::normalisedResults(fresh / "results.jsonl"));
+  EXPECT_EQ(testing::summaryWithoutWallTime(dir), testing::summaryWithoutWallTime(fresh));
+  EXPECT_EQ(testing::readText(dir / "report.md"), testing::readText(fresh / "report.md"));
+  EXPECT_EQ(readCampaignPlan(dir).tasks.size(), 21u);
+  // Back to fewer runs: nothing to run, the report counts the planned runs only.
+  const CampaignRun cut = runCampaign(plannedRuns(2), fakeEpisode(), resume);
+  EXPECT_EQ(cut.ran, 0u);
+  EXPECT_EQ(cut.results.size(), 6u);
+  const auto fresh2 = freshDir("extend_fresh2");
+  runCampaign(plannedRuns(2), fakeEpisode(), optionsFor(fresh2, 1));
+  EXPECT_EQ(testing::summaryWithoutWallTime(dir), testing::summaryWithoutWallTime(fresh2));
+}
+
+// After a resume the progress line counts the whole campaign: the kept episodes are done and in
+// the success rates, so its last line equals an uninterrupted campaign's.
+TEST(Campaign, ProgressAfterAResumeShowsTheWholeCampaignsRates) {
+  const auto fresh = freshDir("progress_whole");
+  std::ostringstream whole;
+  CampaignOptions options = optionsFor(fresh, 1);
+  options.progress.stream = &whole;
+  runCampaign(plannedRuns(8), fakeEpisode(), options);
+
+  const auto dir = freshDir("progress_resume");
+  runCampaign(plannedRuns(3), fakeEpisode(), optionsFor(dir, 1));
+  std::ostringstream resumed;
+  options = optionsFor(dir, 1);
+  options.resume = true;
+  options.progress.stream = &resumed;
+  runCampaign(plannedRuns(8), fakeEpisode(), options);
+  auto lastLine = [](const std::string& text) {
+    const std::string line = text.substr(text.rfind('\n', text.size() - 2) + 1);
+    // Drop the rate and ETA, which are of this invocation.
+    return line.substr(0, line.find("  ")) + line.substr(line.find("/s") + 2);
+  };
+  EXPECT_EQ(lastLine(resumed.str()).rfind("eval 24/24", 0), 0u) << resumed.str();
+  EXPECT_EQ(lastLine(resumed.str()), lastLine(whole.str())) << resumed.str() << whole.str();
+}
+
+// The report links each replay it wrote, on the row of the episode it shows.
+TEST(Campaign, TheReportLinksTheReplaysBesideTheirEpisodes) {
+  const CampaignPlan plan = smallPlan();
+  const auto dir = freshDir("replay_links");
+  const CampaignRun run = runCampaign(plan, fakeEpisode(), optionsFor(dir, 2));
+  EXPECT_EQ(testing::readText(dir / "report.md").find("replays/"), std::string::npos);
+  std::ostringstream log;
+  const auto files =
+      writeReplays(plan, run.results, parseReplaySelection("all"), fakeEpisode(), dir, 2, log);
+  ASSERT_EQ(files.size(), plan.tasks.size()) << log.str();
+  const std::string report = testing::readText(dir / "report.md");
+  for (const EpisodeResult& result : run.results) {
+    const std::string name = replayFileName(result.scenario, result.system, result.seed);
+    ASSERT_TRUE(std::filesystem::exists(dir / "replays" / name)) << name;
+    const std::size_t link = report.find("](replays/" + name + ")");
+    ASSERT_NE(link, std::string::npos) << name << "\n" << report;
+    const std::size_t row = report.rfind('\n', link) + 1;
+    const std::string line = report.substr(row, report.find('\n', link) - row);
+    EXPECT_EQ(line.rfind("| " + result.scenario + " | " + result.system + " | ", 0), 0u) << line;
+    EXPECT_NE(line.find(" " + std::to_string(result.seed) + " "), std::string::npos) << line;
+  }
+}
+
 }  // namespace
 }  // namespace dmsnav::eval
 

@@ -123,8 +123,9 @@ TEST(Report, CellsShowTheLocalizationErrorWhenEpisodesHadAnEstimate) {
   const CampaignPlan plan = table9Plan();
   std::vector<EpisodeResult> results = table9Results(plan);
   const std::string without = renderReport(summarize(plan, canonicalResults(plan, results)), {});
-  // No estimate: the row ends with a dash in the localization column.
-  EXPECT_NE(without.find("| 0.00 / 0.16 | – |\n"), std::string::npos) << without;
+  // No estimate: the row ends with a dash in the localization column. (The pedestrian distances
+  // are seed % 5 / 10, so their mean depends on the derived seeds: 0.18 with 53-bit seeds.)
+  EXPECT_NE(without.find("| 0.00 / 0.18 | – |\n"), std::string::npos) << without;
   for (std::size_t i = 0; i < results.size(); ++i) {
     results[i].metrics.localization_error_mean = i < 5 ? 0.1 : 0.05;
     results[i].metrics.localization_error_max = i == 3 ? 1.5 : 0.2;

@@ -274,12 +274,12 @@ TEST(Runner, OdometryLocalizationRecordsNoEstimate) {
 }
 
 TEST(Runner, AmclKeepsTheStdRobotOnTheGoalWhereOdometryDrifts) {
-  // A 7 m house pair (seed from the house_goals suite): with odometry only, the navigator
-  // "arrives" 0.76 m from the true goal (slip and yaw bias); AMCL corrects map -> odom from the
-  // scans and the true pose ends within the goal checker's tolerance.
+  // A 15 m house pair (run 0 of the house_goals suite, 53-bit seeds): with odometry only, the
+  // navigator "arrives" 0.63 m from the true goal (slip and yaw bias); AMCL corrects map -> odom
+  // from the scans and the true pose ends within the goal checker's tolerance (0.23 m).
   Scenario s =
       loadScenarioFile(fs::path(DMSNAV_SOURCE_DIR) / "scenarios/house/goals_template.yaml");
-  const uint64_t seed = 11261472412502004511ULL;
+  const uint64_t seed = 446255053293910ULL;  // episodeSeed(1, 0, 0, 0)
   s.localization = "amcl";
   const EpisodeResult amcl = runEpisode(s, "std", seed).result;
   s.localization = "odometry";

@@ -155,6 +155,64 @@ TEST(Suite, AVariedValueTheScenarioRejectsIsBadInput) {
   errorOf("runs: 1\nscenarios:\n  - {file: peds.yaml, vary: {pedestrians[*].speed: [1, 1]}}\n");
 }
 
+// A vary value the scenario rejects names the suite's file and the line of the vary key that
+// wrote it, and the scenario field that rejected it (not the scenario file at a suite line).
+TEST(Suite, AVariedValueTheScenarioRejectsNamesTheVaryLineAndTheField) {
+  requireWorld();
+  const InputError flow = errorOf(
+      "runs: 1\nscenarios:\n  - file: peds.yaml\n    vary: {pedestrians[*].speed: [1, -1]}\n");
+  EXPECT_EQ(flow.file(), (kData / "inline.yaml").string()) << flow.what();
+  EXPECT_EQ(flow.line(), 4) << flow.what();
+  EXPECT_EQ(flow.field(), "vary.pedestrians[*].speed") << flow.what();
+  EXPECT_NE(std::string(flow.what()).find("pedestrians[0].speed"), std::string::npos)
+      << flow.what();
+  EXPECT_EQ(flow.found(), "-1");
+  const InputError block = errorOf(
+      "runs: 1\nscenarios:\n  - file: peds.yaml\n    vary:\n      time_limit: [20]\n"
+      "      robot.start: [[1.0, 2.5, 0.0], [0.05, 0.05, 0.0]]\n");
+  EXPECT_EQ(block.file(), (kData / "inline.yaml").string()) << block.what();
+  EXPECT_EQ(block.line(), 6) << block.what();
+  EXPECT_EQ(block.field(), "vary.robot.start") << block.what();
+  EXPECT_NE(std::string(block.what()).find("robot.start"), std::string::npos) << block.what();
+}
+
+TEST(Suite, AMissingScenarioFileNamesTheSuiteLineOfItsFile) {
+  const InputError e = errorOf(
+      "runs: 1\nscenarios:\n  - {file: peds.yaml, runs: 1}\n  - file: no_such.yaml\n"
+      "    runs: 2\n");
+  EXPECT_EQ(e.file(), (kData / "inline.yaml").string()) << e.what();
+  EXPECT_EQ(e.line(), 4) << e.what();
+  EXPECT_EQ(e.field(), "scenarios[1].file") << e.what();
+  EXPECT_NE(std::string(e.what()).find("no_such.yaml"), std::string::npos) << e.what();
+}
+
+// JavaScript (replays) and jq 1.6 read JSON numbers as doubles: a seed of 2^53 or more would
+// come back with other digits, so a suite may not give one.
+TEST(Suite, ASeedOfTwoToThe53OrMoreIsBadInput) {
+  requireWorld();
+  for (const char* seed : {"11118928094391531714", "9007199254740992", "-1", "1.5", "[1]"}) {
+    const InputError e =
+        errorOf(std::string("runs: 1\nseed: ") + seed + "\nscenarios:\n  - file: peds.yaml\n");
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_EQ(e.field(), "seed") << e.what();
+    EXPECT_EQ(e.expected(), "an integer below 2^53 (9007199254740992)") << e.what();
+  }
+  EXPECT_EQ(std::string(errorOf("runs: 1\nseed: 11118928094391531714\nscenarios:\n  - file: "
+                                "peds.yaml\n")
+                            .what()),
+            (kData / "inline.yaml").string() +
+                ":2: seed: expected an integer below 2^53 (9007199254740992), got "
+                "11118928094391531714");
+  const Suite suite =
+      suiteFrom("runs: 1\nseed: 9007199254740991\nscenarios:\n  - file: peds.yaml\n");
+  EXPECT_EQ(suite.seed, 9007199254740991u);
+  PlanOptions options = planOptions();
+  options.seed = 9007199254740992u;  // --seed
+  EXPECT_THROW(buildPlan(suite, options), InputError);
+  options.seed = 9007199254740991u;
+  EXPECT_EQ(buildPlan(suite, options).base_seed, 9007199254740991u);
+}
+
 TEST(Suite, TwoEntriesWithTheSameNameAreBadInput) {
   requireWorld();
   const InputError e =

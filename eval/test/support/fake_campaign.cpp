@@ -14,7 +14,7 @@ namespace dmsnav::eval::testing {
 
 CampaignPlan makePlan(const std::string& suite, const std::vector<FakeCell>& cells, uint64_t seed) {
   nlohmann::json json;
-  json["format"] = "dmsnav-campaign-1";
+  json["format"] = kCampaignFormat;
   json["suite"] = suite;
   json["seed"] = seed;
   json["skipped_systems"] = nlohmann::json::array();

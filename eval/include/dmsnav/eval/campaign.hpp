@@ -5,6 +5,7 @@
 /// `error` with its scenario, system, seed and message; the campaign goes on.
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <ostream>
@@ -57,6 +58,16 @@ void writeCampaignReport(const std::filesystem::path& dir, const CampaignPlan& p
                          std::vector<EpisodeResult> results, double wall_time,
                          const Shard& shard = {});
 
+/// writeCampaignReport again for a folder runCampaign wrote, with its shard and wall time from
+/// campaign.json: after writeReplays, so report.md links the replays. Nothing when `dir` has no
+/// campaign.json.
+void rewriteCampaignReport(const std::filesystem::path& dir, const CampaignPlan& plan,
+                           std::vector<EpisodeResult> results);
+
+/// The replay of an episode in DIR/replays: `<scenario>_<system>_<seed>.html`, characters other
+/// than letters, digits, '.', '-' and '_' replaced by '_'.
+std::string replayFileName(const std::string& scenario, const std::string& system, uint64_t seed);
+
 /// Which episodes `--replay` rewrites: `failures` (outcome not success), `all`, or a count N
 /// (failures first, then the rest, canonical order).
 struct ReplaySelection {
@@ -67,8 +78,9 @@ struct ReplaySelection {
 ReplaySelection parseReplaySelection(const std::string& text);
 
 /// Reruns the selected episodes with record_replay in worker processes and writes
-/// DIR/replays/<scenario>_<system>_<seed>.html. Returns the files written; episodes whose rerun
-/// failed are reported on `log`.
+/// DIR/replays/<scenario>_<system>_<seed>.html, then rewrites DIR/report.md (and summary.json,
+/// plots) so it links them (rewriteCampaignReport). Returns the files written; episodes whose
+/// rerun failed are reported on `log`.
 std::vector<std::filesystem::path> writeReplays(const CampaignPlan& plan,
                                                 const std::vector<EpisodeResult>& results,
                                                 const ReplaySelection& selection,

@@ -25,6 +25,11 @@ struct CampaignCell {
   std::string base_name{};                 ///< the entry's scenario name before `vary`
   std::vector<std::string> vary_paths{};   ///< the entry's vary keys
   std::vector<std::string> vary_labels{};  ///< this variant's value of each
+  /// The scenario file (absolute) and each vary value as `--set` takes it back
+  /// (overrideValueText), so the report can print a command that reruns any episode of the cell.
+  /// Empty in a campaign.json of an older dmsnav.
+  std::string file{};
+  std::vector<std::string> vary_values{};
   bool operator==(const CampaignCell&) const = default;
 };
 
@@ -72,6 +77,14 @@ CampaignPlan buildPlan(const Suite& suite, const PlanOptions& options);
 /// campaign.json: the plan without scenarios (cells, seeds, systems), enough for merge and resume
 /// to know every episode the campaign owes.
 nlohmann::ordered_json planToJson(const CampaignPlan& plan);
+/// What makes two plans the same campaign for `--resume` and `merge`: suite, base seed, systems
+/// and cells, without the scenario files and vary values (a folder may move between machines).
+/// `with_runs` false also leaves out the run counts, so `--runs N --resume` can extend (or cut) a
+/// campaign: seeds depend on the run index only, so the first runs are the same episodes.
+nlohmann::ordered_json planIdentity(const CampaignPlan& plan, bool with_runs);
+/// The format planToJson writes. Campaigns of an older format are bad input to resume or merge:
+/// format 1 derived 64-bit seeds, format 2 derives them below 2^53 (core/random.hpp).
+inline constexpr const char* kCampaignFormat = "dmsnav-campaign-2";
 /// Rebuilds a plan (tasks with null scenario_data) from planToJson's output; InputError naming
 /// `file` when it is malformed.
 CampaignPlan planFromJson(const nlohmann::json& json, const std::string& file);

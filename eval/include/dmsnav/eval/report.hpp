@@ -2,8 +2,12 @@
 /// report.md and its SVG plots (SPEC 11): per scenario and system rates with 95% Wilson
 /// intervals, time to goal, path length ratio and pedestrian distance; tables shaped like the
 /// thesis' Tables 7 and 9 with std and dms side by side and the thesis' numbers (SPEC 12) beside
-/// them. Nothing here reads a clock: the report is a function of the summary alone.
+/// them. Nothing here reads a clock or a file: the report is a function of the summary and the
+/// links (replays beside it) alone.
 
+#include <cstddef>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -22,8 +26,22 @@ struct PlotFile {
 /// entry that varies exactly one field over numbers.
 std::vector<PlotFile> renderPlots(const CampaignSummary& summary);
 
-/// The Markdown report; `plots` are linked and embedded as images.
-std::string renderReport(const CampaignSummary& summary, const std::vector<PlotFile>& plots);
+/// What report.md links beside the numbers: files that exist next to it.
+struct ReportLinks {
+  /// Replays written by `--replay`, by episode, relative to the report ("replays/x.html").
+  std::map<EpisodeKey, std::string> replays{};
+};
+
+/// The Markdown report; `plots` are linked and embedded as images, each failed episode (at most
+/// kListedFailuresPerCell per cell, all that have a replay) and each replayed one is listed with
+/// the command that reruns it and a link to its replay.
+std::string renderReport(const CampaignSummary& summary, const std::vector<PlotFile>& plots,
+                         const ReportLinks& links = {});
+inline constexpr std::size_t kListedFailuresPerCell = 20;
+
+/// The command that reruns one episode of `cell` exactly: `dmsnav run FILE [--set 'PATH=VALUE']...
+/// --system SYSTEM --seed SEED`, the --set flags being the cell's vary values (shell-quoted).
+std::string rerunCommand(const CampaignCell& cell, uint64_t seed);
 
 /// "64% [45–80]": a rate and its interval in whole percent.
 std::string formatRate(int count, int trials);

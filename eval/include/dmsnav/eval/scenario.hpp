@@ -27,6 +27,7 @@ struct PoseSpec {
 struct RandomPosesConfig {
   double clearance{0.4};     ///< m from any occupied cell
   double min_distance{2.0};  ///< m between start and goal
+  int line{0};  ///< the scenario's `random_poses:` line, else its random `goal:`/`robot:` line
 };
 
 /// One SPEC 10.2 expectation; `argument` holds e.g. the sensor of `restarted: lidar`.
@@ -58,6 +59,38 @@ struct Scenario {
 
 /// Loads and validates a scenario file; InputError with file, line and field on bad input.
 Scenario loadScenarioFile(const std::filesystem::path& file);
+
+/// One change written into a scenario's YAML document before the loader judges it: a value of a
+/// suite's `vary:` or a `dmsnav run --set PATH=VALUE`. Both load through the loadScenarioFile
+/// below, so `--set` reruns a vary cell exactly.
+struct ScenarioOverride {
+  /// Keys joined by '.', `[i]` for one list item, `[*]` for every item: `pedestrians[*].speed`,
+  /// `robot.start`, `faults[0].at.time`. Every step but the last must exist.
+  std::string path{};
+  YAML::Node value{};  ///< the YAML value written there
+  /// Where it was written, for messages: `--set` (line 0), or the suite file and the line of its
+  /// `vary:` key. `field` is the name messages give it (empty: `path`; a suite's `vary.<path>`).
+  std::string origin{"--set"};
+  int origin_line{0};
+  std::string field{};
+};
+
+/// `PATH=VALUE` as `--set` takes it: split at the first '=', VALUE parsed as YAML (`0.75`,
+/// `[1.0, 2.5, 0.0]`, `pingpong`). InputError naming `--set` when there is no '=', the path is
+/// empty, its syntax is wrong (`a..b`, `x[y]`) or VALUE is empty or not YAML. Whether the path
+/// names a field is checked when the override is applied.
+ScenarioOverride parseScenarioOverride(const std::string& text);
+
+/// Loads `file` with `overrides` written into its document in order, exactly as a suite's `vary:`
+/// does. With any override the scenario is named `<name>_<label>[_<label>...]` (varyLabel of each
+/// value), the name of the suite's variant, so results carry the cell's name. A path that names
+/// nothing, or a value the scenario loader rejects, is InputError naming the override's origin and
+/// path (and the scenario field that rejected it). No overrides: loadScenarioFile(file).
+Scenario loadScenarioFile(const std::filesystem::path& file,
+                          const std::vector<ScenarioOverride>& overrides);
+
+/// VALUE for a `--set PATH=VALUE` that reproduces `value` (flow YAML: `0.75`, `[1, 2.5, 0]`).
+std::string overrideValueText(const YAML::Node& value);
 /// The same from an already parsed (and possibly modified, e.g. by a suite's `vary`) document;
 /// `file` is used for messages and to resolve relative paths.
 Scenario loadScenarioYaml(const YamlNode& root, const std::filesystem::path& file);

@@ -48,10 +48,11 @@ struct Suite {
   std::vector<SuiteEntry> entries{};
 };
 
-/// Loads a suite and every scenario it names (each variant loaded through loadScenarioYaml after
-/// its `vary` values are written into the scenario's YAML document). InputError with file, line
-/// and field on bad input: unknown keys, missing files, a `vary` path that names nothing, two
-/// variants with the same name.
+/// Loads a suite and every scenario it names (each variant through loadScenarioFile(file,
+/// overrides), the loader of `dmsnav run --set`, with its `vary` values). InputError with file,
+/// line and field on bad input: unknown keys, a missing scenario file (the line of its `file:`),
+/// a `vary` path that names nothing or a value the scenario rejects (the line of the `vary` key,
+/// and the scenario field), two variants with the same name, a `seed` of 2^53 or more.
 /// The file may write `vary: {pedestrians[*].speed: [...]}` as SPEC 4 does (strictly YAML needs
 /// the bracketed key quoted inside braces; the loader quotes it).
 Suite loadSuiteFile(const std::filesystem::path& file);

@@ -3,6 +3,7 @@
 /// into the plan's canonical order, so shards merged give exactly a single run's numbers.
 
 #include <array>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -70,13 +71,24 @@ struct CellSummary {
   std::optional<Interval> waitInterval() const;
 };
 
+/// An episode the report lists on its own (one that failed): its cell, run and seed.
+struct EpisodeRef {
+  std::size_t cell{0};  ///< index into CampaignSummary::cells
+  std::size_t run{0};
+  uint64_t seed{0};
+  Outcome outcome{Outcome::kSuccess};
+};
+
 struct CampaignSummary {
   std::string suite{};
+  uint64_t base_seed{0};
   std::size_t episodes{0};           ///< results present
   std::size_t expected_episodes{0};  ///< the plan's tasks
   std::vector<CellSummary> cells{};  ///< the plan's cell order
   std::vector<SkippedSystem> skipped{};
   std::vector<EpisodeResult> errors{};  ///< outcome `error`, canonical order
+  /// Every episode whose outcome is not success, canonical order (report.md: rerun commands).
+  std::vector<EpisodeRef> failures{};
   std::string shard{};  ///< "I/N" for one shard's report; empty for a whole (or merged) campaign
 };
 
