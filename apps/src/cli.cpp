@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "dmsnav/core/command_line.hpp"
 #include "dmsnav/core/error.hpp"
 
 #if __has_include("dmsnav/eval/eval_command.hpp")
@@ -28,7 +29,9 @@ int dispatch(const std::string& command, const std::vector<std::string>& rest, s
 #else
   if (command == "eval" || command == "merge") return notAvailable(command, err);
 #endif
-  err << "error: unknown command '" << command << "'\n\n" << usageText();
+  printError(err,
+             InputError("dmsnav", 0, "command", "run, eval, merge, validate or bt (dmsnav --help)",
+                        "'" + command + "'"));
   return kExitBadInput;
 }
 
@@ -37,7 +40,8 @@ int dispatch(const std::string& command, const std::vector<std::string>& rest, s
 std::string usageText() {
   return "usage: dmsnav <command> [options]\n"
          "\n"
-         "  run SCENARIO [--system none|std] [--seed N] [--json] [--out DIR] [--replay FILE.html]\n"
+         "  run SCENARIO [--system none|std|dms] [--seed N] [--set PATH=VALUE]... [--json]\n"
+         "      [--out DIR] [--replay FILE.html] [--wall-limit S]\n"
          "      run one episode; prints a summary, or the episode JSON with --json\n"
          "  eval [SUITE|thesis|table7|table9] [--runs N] [--systems std,dms] [--jobs J]\n"
          "       [--seed S] [--out DIR] [--shard I/N|auto] [--resume] [--replay failures|all|N]\n"
@@ -46,14 +50,17 @@ std::string usageText() {
          "  merge DIR...          combine sharded campaign outputs into one report\n"
          "  validate FILE...      check scenario, suite, map YAML, tree XML or Nav2 params files\n"
          "  bt models|validate|print TREE.xml   inspect behavior trees\n"
-         "  --help                this text\n"
+         "  --help                this text (and `dmsnav <command> --help` for each command)\n"
+         "  --version             the version\n"
          "\n"
+         "Options take `--name value` or `--name=value`; giving one twice is an error.\n"
          "Exit codes: 0 ran (whatever the outcomes), 2 bad input, 1 internal error.\n";
 }
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   if (args.empty()) {
-    err << usageText();
+    printError(err, InputError("dmsnav", 0, "command",
+                               "run, eval, merge, validate or bt (dmsnav --help)", "nothing"));
     return kExitBadInput;
   }
   const std::string& command = args.front();
@@ -61,14 +68,18 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     out << usageText();
     return kExitOk;
   }
+  if (command == "--version") {
+    out << versionText() << "\n";
+    return kExitOk;
+  }
   const std::vector<std::string> rest(args.begin() + 1, args.end());
   try {
     return dispatch(command, rest, out, err);
   } catch (const InputError& e) {
-    err << "error: " << e.what() << "\n";
+    printError(err, e);
     return kExitBadInput;
   } catch (const std::exception& e) {
-    err << "internal error: " << e.what() << "\n";
+    printInternalError(err, e);
     return kExitInternal;
   }
 }

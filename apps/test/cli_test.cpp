@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -50,7 +51,11 @@ TEST(Cli, NoArgumentsOrUnknownCommandIsBadInput) {
   EXPECT_EQ(cli({}).code, kExitBadInput);
   const Outcome r = cli({"fly"});
   EXPECT_EQ(r.code, kExitBadInput);
-  EXPECT_NE(r.err.find("unknown command 'fly'"), std::string::npos);
+  EXPECT_EQ(r.err.rfind("error: dmsnav: command: expected run, eval, merge, validate or bt (dmsnav "
+                        "--help), got 'fly'",
+                        0),
+            0U)
+      << r.err;
 }
 
 TEST(Cli, RunJsonIsTheEpisodeShapeAndIdenticalAcrossRuns) {
@@ -85,13 +90,108 @@ TEST(Cli, RunWithoutJsonPrintsASummaryAndWritesOut) {
   fs::remove_all(dir);
 }
 
-TEST(Cli, RunTakesAnySixtyFourBitSeed) {
-  // Campaign seeds (deriveSeed) span all of uint64; results.jsonl's seed must replay.
+TEST(Cli, RunTakesEverySeedBelowTwoToThe53AndRefusesLarger) {
+  // Seeds travel through JSON into JavaScript and jq 1.6 as doubles: 2^53 - 1 is the largest that
+  // comes back with its own digits, so it is the largest the command line takes (core/random.hpp).
   const std::string scenario = (kData / "room_scenario.yaml").string();
-  const Outcome r =
-      cli({"run", scenario, "--system", "none", "--seed", "18446744073709551615", "--json"});
+  Outcome r = cli({"run", scenario, "--system", "none", "--seed", "9007199254740991", "--json"});
   EXPECT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("\"seed\":18446744073709551615"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"seed\":9007199254740991,"), std::string::npos) << r.out;
+  for (const char* big : {"9007199254740992", "11118928094391531714", "18446744073709551615"}) {
+    r = cli({"run", scenario, "--system", "none", "--seed", big});
+    EXPECT_EQ(r.code, kExitBadInput) << big;
+    EXPECT_EQ(r.err, std::string("error: dmsnav run: --seed: expected an integer below 2^53 "
+                                 "(9007199254740992), got '") +
+                         big + "'\n");
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
+}
+
+TEST(Cli, EveryCommandHasHelpAndTheVersionIsOneLine) {
+  for (const std::vector<std::string>& command :
+       std::vector<std::vector<std::string>>{{"run"},
+                                             {"eval"},
+                                             {"merge"},
+                                             {"validate"},
+                                             {"bt"},
+                                             {"bt", "validate"},
+                                             {"bt", "print"},
+                                             {"bt", "models"}}) {
+    std::vector<std::string> args = command;
+    args.push_back("--help");
+    const Outcome r = cli(args);
+    EXPECT_EQ(r.code, kExitOk) << command.back() << ": " << r.err;
+    EXPECT_NE(r.out.find("Usage: dmsnav " + command.front()), std::string::npos) << r.out;
+    EXPECT_TRUE(r.err.empty()) << r.err;
+  }
+  const Outcome v = cli({"--version"});
+  EXPECT_EQ(v.code, kExitOk);
+  EXPECT_TRUE(std::regex_match(v.out, std::regex("dmsnav [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << v.out;
+  EXPECT_EQ(cli({"run", "--version"}).out, v.out);
+}
+
+TEST(Cli, OptionsTakeEqualsValuesAndRefuseRepeats) {
+  const std::string scenario = (kData / "room_scenario.yaml").string();
+  Outcome r = cli({"run", scenario, "--system=none", "--seed=7", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("\"seed\":7,"), std::string::npos) << r.out;
+  r = cli({"run", scenario, "--seed", "7", "--seed=8"});
+  EXPECT_EQ(r.err, "error: dmsnav run: --seed: expected at most once, got 2 times\n");
+  r = cli({"run", scenario, "--json", "--json"});
+  EXPECT_EQ(r.err, "error: dmsnav run: --json: expected at most once, got 2 times\n");
+  r = cli({"run", scenario, "--json=yes"});
+  EXPECT_EQ(r.err,
+            "error: dmsnav run: --json: expected no value (it is a flag), got '--json=yes'\n");
+  r = cli({"run", scenario, "--seed", "--json"});
+  EXPECT_EQ(r.err, "error: dmsnav run: --seed: expected a value after it, got the option --json\n");
+  r = cli({"run", scenario, "--seed="});
+  EXPECT_EQ(r.err, "error: dmsnav run: --seed: expected a value after '=', got nothing\n");
+  r = cli({"eval", "--jobs", "0"});
+  EXPECT_EQ(r.err, "error: dmsnav eval: --jobs: expected an integer from 1 to 4096, got 0\n");
+  r = cli({"run"});
+  EXPECT_EQ(r.err, "error: dmsnav run: SCENARIO: expected one, got nothing\n");
+  r = cli({"run", scenario, scenario});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("is one too many"), std::string::npos) << r.err;
+}
+
+TEST(Cli, UnwritableOutputPathsAreRefusedBeforeAnyWork) {
+  const std::string scenario = (kData / "room_scenario.yaml").string();
+  const fs::path file = fs::temp_directory_path() / "dmsnav_cli_test_a_file";
+  { std::ofstream(file) << "x"; }
+  struct Case {
+    std::vector<std::string> args;
+    std::string starts;
+  };
+  const std::vector<Case> cases{
+      {{"run", scenario, "--system", "none", "--out", "/proc/x"}, "error: /proc/x: --out: "},
+      {{"run", scenario, "--system", "none", "--out", (file / "sub").string()},
+       "error: " + (file / "sub").string() + ": --out: expected a folder dmsnav can write"},
+      {{"run", scenario, "--system", "none", "--replay", "/proc/x/ep.html"},
+       "error: /proc/x/ep.html: --replay: expected a file dmsnav can write"},
+      {{"run", scenario, "--system", "none", "--replay", fs::temp_directory_path().string()},
+       "error: " + fs::temp_directory_path().string() + ": --replay: "},
+      {{"eval", (kData / "suite/sweep.yaml").string(), "--out", "/proc/x"},
+       "error: /proc/x: --out: expected a folder dmsnav can write"},
+      {{"merge", "/nonexistent_a", "--out", "/proc/x"}, "error: /proc/x: --out: "},
+  };
+  for (const Case& c : cases) {
+    const Outcome r = cli(c.args);
+    EXPECT_EQ(r.code, kExitBadInput) << c.args.back() << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(c.starts, 0), 0U) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "no episode ran: " << r.out;
+  }
+  fs::remove(file);
+}
+
+TEST(Cli, RunStopsAtTheWallLimitWithAnErrorOutcome) {
+  const std::string scenario = (kSource / "scenarios/dynamic_world/peds_1.0.yaml").string();
+  const Outcome r = cli({"run", scenario, "--system", "std", "--wall-limit", "0.001", "--json"});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_NE(r.out.find("\"outcome\":\"error\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stopped by the wall-clock limit of 0.001 s"), std::string::npos) << r.out;
+  EXPECT_EQ(cli({"run", scenario, "--wall-limit", "0"}).err,
+            "error: dmsnav run: --wall-limit: expected a number of seconds above 0, got '0'\n");
 }
 
 TEST(Cli, RunBadInputExitsTwoWithTheField) {
@@ -103,6 +203,9 @@ TEST(Cli, RunBadInputExitsTwoWithTheField) {
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
   r = cli({"run", scenario, "--seed", "18446744073709551616"});  // 2^64
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+  r = cli({"run", scenario, "--seed", "-1"});
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
   r = cli({"run", scenario, "--system", "warp"});
@@ -137,7 +240,7 @@ TEST(Cli, ValidateAcceptsEveryShippedSuite) {
   ASSERT_GT(args.size(), 4u);
   const Outcome r = cli(args);
   EXPECT_EQ(r.code, kExitOk) << r.err;
-  EXPECT_NE(r.out.find("table9.yaml: ok (suite, 'table9')"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("table9.yaml: ok (suite, 'table9', 6 cells)"), std::string::npos) << r.out;
 }
 
 TEST(Cli, ValidateReportsEveryBadFileAndExitsTwo) {
