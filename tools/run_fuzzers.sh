@@ -9,10 +9,13 @@
 #
 #   FUZZ_SECONDS=600 tools/run_fuzzers.sh            every target for 10 minutes
 #   tools/run_fuzzers.sh map suite                   only these targets
-#   FUZZ_BUILD_DIR=build/h-fuzz tools/run_fuzzers.sh a given build
+#   FUZZ_BUILD_DIR=build/h-fuzz tools/run_fuzzers.sh a given build (FUZZ_BUILD=0: as it is)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-10}"
+# Per input, wall clock: raise it on a machine shared with other work, where a niced fuzzer can
+# wait seconds for a core (a "timeout" is then the load, not the input: rerun the artifact alone).
+timeout="${FUZZ_TIMEOUT:-10}"
 jobs="${FUZZ_BUILD_JOBS:-2}"
 shared=../shared/external
 
@@ -32,7 +35,8 @@ if [[ -z "$build" ]]; then
   fi
 fi
 has_fuzzers "$build" || { echo "run_fuzzers: $build is not a DMSNAV_FUZZ build" >&2; exit 2; }
-cmake --build "$build" --target fuzzers -j "$jobs"
+# FUZZ_BUILD=0: run what is built (e.g. several runs of this script at once on one build).
+if [[ "${FUZZ_BUILD:-1}" != 0 ]]; then cmake --build "$build" --target fuzzers -j "$jobs"; fi
 
 # name, binary (in the build), max input length, seed folders... [-- seed files...]
 targets=(
@@ -70,7 +74,7 @@ for entry in "${targets[@]}"; do
   if ((${#files[@]})); then seed_files=("-seed_inputs=$(IFS=,; echo "${files[*]}")"); fi
   echo "fuzz: $name for ${seconds}s over ${dirs[*]} ${files[*]}"
   if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-      "$binary" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
+      "$binary" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -max_len="$max_len" \
       -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$name-" "${seed_files[@]}" \
       "${dirs[@]}" > "$build/fuzz-$name.log" 2>&1; then
     tail -n 60 "$build/fuzz-$name.log"

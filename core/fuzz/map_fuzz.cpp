@@ -32,11 +32,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);
   std::string_view yaml = kDefaultYaml;
   std::string_view image = kDefaultImage;
-  if (const std::size_t nul = input.find('\0'); nul != std::string_view::npos) {
+  if (looksLikeImage(input)) {  // first: a PNG holds NUL bytes
+    image = input;
+  } else if (const std::size_t nul = input.find('\0'); nul != std::string_view::npos) {
     yaml = input.substr(0, nul);
     image = input.substr(nul + 1);
-  } else if (looksLikeImage(input)) {
-    image = input;
   } else {
     yaml = input;
   }

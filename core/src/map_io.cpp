@@ -108,6 +108,26 @@ GrayImage decodePgm(const std::filesystem::path& file, const std::string& bytes)
   image.height = static_cast<uint32_t>(height);
   image.max_value = static_cast<uint32_t>(max_value);
   const std::size_t count = static_cast<std::size_t>(width * height);
+  // The header's size is only a claim: the data must be there before anything that size is
+  // allocated (a 20-byte header would otherwise cost 512 MB). An ASCII value takes a digit and a
+  // separator; P5 takes exactly one whitespace byte after maxval, then the raster.
+  const std::size_t rest = bytes.size() - cur.pos;
+  const std::size_t bytes_per = max_value > 255 ? 2 : 1;
+  if (ascii && count > rest / 2) {
+    imageFail(file, std::to_string(count) + " ASCII pixel values",
+              "room for at most " + std::to_string(rest / 2) + " in " + std::to_string(rest) +
+                  " bytes (truncated)");
+  }
+  if (!ascii) {
+    if (rest == 0 || !std::isspace(static_cast<unsigned char>(bytes[cur.pos]))) {
+      imageFail(file, "whitespace after the PGM maxval");
+    }
+    ++cur.pos;
+    if (rest - 1 < count * bytes_per) {
+      imageFail(file, std::to_string(count * bytes_per) + " raster bytes",
+                std::to_string(rest - 1) + " (truncated)");
+    }
+  }
   image.pixels.resize(count);
   if (ascii) {
     for (std::size_t i = 0; i < count; ++i) {
@@ -117,16 +137,6 @@ GrayImage decodePgm(const std::filesystem::path& file, const std::string& bytes)
       image.pixels[i] = static_cast<uint16_t>(v);
     }
     return image;
-  }
-  // P5: exactly one whitespace byte separates maxval from the raster.
-  if (cur.pos >= bytes.size() || !std::isspace(static_cast<unsigned char>(bytes[cur.pos]))) {
-    imageFail(file, "whitespace after the PGM maxval");
-  }
-  ++cur.pos;
-  const std::size_t bytes_per = max_value > 255 ? 2 : 1;
-  if (bytes.size() - cur.pos < count * bytes_per) {
-    imageFail(file, std::to_string(count * bytes_per) + " raster bytes",
-              std::to_string(bytes.size() - cur.pos) + " (truncated)");
   }
   const auto* raw = reinterpret_cast<const unsigned char*>(bytes.data() + cur.pos);
   for (std::size_t i = 0; i < count; ++i) {
@@ -161,10 +171,12 @@ bool readPngRows(PngFile& f, std::vector<png_bytep>& rows) {
   return true;
 }
 
-bool readPngInfo(PngFile& f) {
+// `stream_row_bytes`: a row as stored in the compressed stream, before the expansion below.
+bool readPngInfo(PngFile& f, std::size_t& stream_row_bytes) {
   if (setjmp(png_jmpbuf(f.png))) return false;  // NOLINT(cert-err52-cpp)
   png_init_io(f.png, f.fp);
   png_read_info(f.png, f.info);
+  stream_row_bytes = png_get_rowbytes(f.png, f.info);
   // Expand palette, low-bit grey and tRNS to plain 8/16-bit channels, as GraphicsMagick does.
   png_set_expand(f.png);
   png_read_update_info(f.png, f.info);
@@ -182,9 +194,26 @@ GrayImage decodePng(const std::filesystem::path& file) {
       [](png_structp, png_const_charp) {});
   if (f.png == nullptr) imageFail(file, "a PNG reader", "out of memory");
   f.info = png_create_info_struct(f.png);
-  if (f.info == nullptr || !readPngInfo(f)) imageFail(file, "a valid PNG header");
+  std::size_t stream_row_bytes = 0;
+  if (f.info == nullptr || !readPngInfo(f, stream_row_bytes)) imageFail(file, "a valid PNG header");
   const uint32_t width = png_get_image_width(f.png, f.info);
   const uint32_t height = png_get_image_height(f.png, f.info);
+  // As for PGM, the header's size is only a claim until the data is read, and libpng allows
+  // 10^6 x 10^6 pixels: a 68-byte file would make us allocate 10 GB. The PGM limit holds here
+  // too, and deflate (PNG's only compression) expands at most 1032:1, so the rows cannot be
+  // larger than 1032 times the whole file.
+  if (uint64_t{width} * height > (uint64_t{1} << 28)) {
+    imageFail(file, "an image of at most 2^28 pixels");
+  }
+  std::error_code size_error;
+  const uintmax_t file_size = std::filesystem::file_size(file, size_error);
+  constexpr uint64_t kDeflateMaxRatio = 1032;
+  if (size_error || uint64_t{height} * stream_row_bytes > kDeflateMaxRatio * file_size) {
+    imageFail(
+        file,
+        "PNG image data for " + std::to_string(width) + " x " + std::to_string(height) + " pixels",
+        "a file of " + std::to_string(file_size) + " bytes (truncated)");
+  }
   const int depth = png_get_bit_depth(f.png, f.info);
   const int channels = png_get_channels(f.png, f.info);
   const std::size_t row_bytes = png_get_rowbytes(f.png, f.info);

@@ -1,5 +1,7 @@
 #include "dmsnav/core/yaml.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -266,12 +268,54 @@ void rejectDuplicateKeys(const YAML::Node& root, const std::string& name) {
   }
 }
 
+// yaml-cpp registers an anchor when its collection opens, so an alias inside the collection it
+// names (`map: &a [*a]`) builds a node that contains itself, and every walk over it (the check
+// above, yaml-cpp's emitter in text(), YAML::Clone) never ends: the scenario loader hung on that
+// 13-byte line (found while writing the fuzz targets, docs/fuzzing.md). The parser's events show
+// it exactly: an alias to an anchor whose collection is still open.
+class AliasCycleCheck : public YAML::EventHandler {
+ public:
+  explicit AliasCycleCheck(const std::string& name) : name_(name) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    for (const YAML::anchor_t open : open_) {
+      if (open == anchor) {
+        throw InputError(name_, mark.line >= 0 ? mark.line + 1 : 0, "",
+                         "an alias outside the collection its anchor names",
+                         "an alias inside it (a node that contains itself)");
+      }
+    }
+  }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open_.push_back(anchor);
+  }
+  void OnSequenceEnd() override { open_.pop_back(); }
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open_.push_back(anchor);
+  }
+  void OnMapEnd() override { open_.pop_back(); }
+
+ private:
+  const std::string& name_;
+  std::vector<YAML::anchor_t> open_;  ///< the anchors of the open collections (0: none)
+};
+
 }  // namespace
 
 YamlNode loadYamlString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   YAML::Node root;
   try {
+    std::istringstream events(text);
+    YAML::Parser parser(events);
+    AliasCycleCheck check(name);
+    parser.HandleNextDocument(check);  // the document YAML::Load reads: the first
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",

@@ -363,5 +363,46 @@ TEST(MapIo, MalformedPgmIsAnInputError) {
   }
 }
 
+// Found by core_map_fuzz (docs/fuzzing.md): a header's size is a claim the data must back
+// before it is allocated. A 68-byte PNG claiming 100000 x 100000 pixels took 10 GB and 50 s
+// before it was refused; a 26-byte ASCII PGM claiming 16384 x 16384 took 512 MB.
+TEST(MapIo, AHeaderCannotClaimMorePixelsThanTheFileHolds) {
+  TempDir tmp("claims");
+  const auto expectRefused = [&](const std::string& name, const std::string& bytes,
+                                 const std::string& expected, const std::string& found) {
+    try {
+      loadGrayImage(tmp.write(name, bytes));
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.expected().find(expected), std::string::npos) << name << ": " << e.what();
+      EXPECT_NE(e.found().find(found), std::string::npos) << name << ": " << e.what();
+    }
+  };
+  expectRefused("ascii.pgm", "P2 16384 16384 255\n0 0 0\n", "268435456 ASCII pixel values",
+                "room for at most 3 in 7 bytes");
+  expectRefused("raw.pgm", std::string("P5 16384 16384 65535\n\0\0", 23), "536870912 raster bytes",
+                "2 (truncated)");
+  // The PNG's rows, and its one stored deflate block, are those of a 1 x 1 grey image.
+  const std::string one_pixel = makePng(1, {std::string(1, '\x80')}, 0);
+  const auto withSize = [&](uint32_t width, uint32_t height) {
+    std::string ihdr = bigEndian32(width) + bigEndian32(height);
+    ihdr += {8, 0, 0, 0, 0};
+    std::string png = one_pixel;
+    png.replace(8, 25, pngChunk("IHDR", ihdr));  // signature, then the 25-byte IHDR chunk
+    return png;
+  };
+  try {
+    loadGrayImage(tmp.write("one.png", one_pixel));
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("no PNG support") != std::string::npos) {
+      GTEST_SKIP() << "built without libpng";
+    }
+    throw;
+  }
+  expectRefused("wide.png", withSize(20000, 20000), "an image of at most 2^28 pixels", "");
+  expectRefused("tall.png", withSize(1, 1000000), "PNG image data for 1 x 1000000 pixels",
+                "a file of 70 bytes (truncated)");
+}
+
 }  // namespace
 }  // namespace dmsnav

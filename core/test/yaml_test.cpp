@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace dmsnav {
 namespace {
@@ -85,6 +86,25 @@ TEST(Yaml, WhatWasFoundIsAtMostOneShortLine) {
   EXPECT_NE(message.find("got \"xxx\\txxxx"), std::string::npos) << message;
   EXPECT_NE(message.find("...\""), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);
+}
+
+// Found while writing the fuzz targets (docs/fuzzing.md): yaml-cpp turns an alias inside the
+// collection its anchor names into a node that contains itself, and the loader's own walk over
+// the document never ended on `map: &a [*a]` (minutes, gigabytes; before the fix this test did
+// not finish). Aliases to a closed collection stay legal.
+TEST(Yaml, AnAliasInsideItsOwnAnchorIsAnErrorWithItsLine) {
+  EXPECT_EQ(messageOf([] { loadYamlString("name: x\nmap: &a [*a]\n", "c.yaml"); }),
+            "c.yaml:2: expected an alias outside the collection its anchor names, got an alias "
+            "inside it (a node that contains itself)");
+  for (const char* text : {"&a {k: *a}", "a: &x [1, {b: [2, *x]}]", "- &x\n  - y: *x\n"}) {
+    EXPECT_NE(messageOf([&] { loadYamlString(text, "c.yaml"); }).find("contains itself"),
+              std::string::npos)
+        << text;
+  }
+  const YamlNode ok =
+      loadYamlString("a: &x [1, 2]\nb: *x\nc: &y {d: *x}\ne: [*y, *y]\n", "ok.yaml");
+  EXPECT_EQ(ok["b"].asDoubles(2), (std::vector<double>{1.0, 2.0}));
+  EXPECT_EQ(ok["e"].items()[1]["d"].asDoubles(2), (std::vector<double>{1.0, 2.0}));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // `vary:` paths (SPEC 4): `pedestrians[*].speed` writes the value into every pedestrian.
 #include <cctype>
+#include <charconv>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,7 +40,13 @@ std::size_t parseBracket(const std::string& path, std::size_t pos, std::vector<S
       context.fail("[*] or a list index [0], [1], ... in the field path", "[" + inside + "]");
     }
     step.kind = Step::Kind::kIndex;
-    step.index = std::stoul(inside);
+    // Not std::stoul: an index of 20 digits is bad input, not an out_of_range escaping the loader.
+    const auto [end, error] =
+        std::from_chars(inside.data(), inside.data() + inside.size(), step.index);
+    if (error != std::errc() || end != inside.data() + inside.size()) {
+      context.fail("[*] or a list index [0], [1], ... in the field path",
+                   "[" + inside + "] (too large)");
+    }
   }
   steps.push_back(step);
   return close + 1;
@@ -153,9 +160,12 @@ ScenarioOverride parseScenarioOverride(const std::string& text) {
   }
   const std::string value = text.substr(equals + 1);
   try {
-    out.value = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    throw InputError("--set", 0, out.path, "a YAML value after '='", value + " (" + e.msg + ")");
+    // The project's loader, not YAML::Load: it refuses an alias inside its own anchor
+    // (`goal=&a [*a]`), whose node contains itself and would never finish being cloned.
+    out.value = loadYamlString(value, "--set").raw();
+  } catch (const InputError& e) {
+    throw InputError("--set", 0, out.path, "a YAML value after '='",
+                     value + " (" + e.expected() + ")");
   }
   // `~` (null) is a value a suite may vary to; nothing at all is a typo.
   if (value.find_first_not_of(" \t") == std::string::npos || !out.value.IsDefined()) {

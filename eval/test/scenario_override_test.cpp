@@ -48,7 +48,7 @@ TEST(ScenarioOverride, ParsesAPathAndAYamlValue) {
 
 TEST(ScenarioOverride, MalformedTextIsBadInputNamingSet) {
   for (const char* text : {"pedestrians[*].speed", "=1", "time_limit=", "pedestrians[x].speed=1",
-                           "time_limit=[1, 2", "a..b=1"}) {
+                           "time_limit=[1, 2", "a..b=1", "goal=&a [*a]"}) {
     try {
       parseScenarioOverride(text);
       ADD_FAILURE() << text;

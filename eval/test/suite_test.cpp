@@ -240,6 +240,22 @@ TEST(Vary, WritesIntoEveryItemOrOneIndex) {
   }
 }
 
+// Found while writing the fuzz targets (docs/fuzzing.md): an index of 20 digits threw
+// std::out_of_range out of the loader (exit 1, "internal error: stoul") instead of bad input.
+TEST(Vary, AnIndexTooLargeForAnyListIsBadInput) {
+  const std::string huge = "99999999999999999999999";
+  YAML::Node doc = YAML::Load("a: [0, 1]\n");
+  try {
+    applyVary(doc, "a[" + huge + "]", YAML::Load("9"), "suite.yaml", 4);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.field(), "vary.a[" + huge + "]");
+    EXPECT_NE(e.found().find("too large"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseScenarioOverride("pedestrians[" + huge + "].speed=1"), InputError);
+}
+
 TEST(Suite, TheSpecsFlowSpellingOfVaryKeysIsQuoted) {
   EXPECT_EQ(quoteFlowVaryKeys("  - {file: a.yaml, vary: {pedestrians[*].speed: [0.5, 1.0]}}\n"),
             "  - {file: a.yaml, vary: {\"pedestrians[*].speed\": [0.5, 1.0]}}\n");
