@@ -23,18 +23,22 @@ TimeAwareParams readTimeAwareParams(const nav::ControllerConfig& config, nav::Pa
   o.horizon = p.number("horizon", o.horizon, 0.5, 60.0, "s");
   o.time_step = p.number("time_step", o.time_step, 0.02, 2.0, "s");
   o.speed_levels = static_cast<int>(p.integer("speed_levels", o.speed_levels, 1, 50));
+  o.reverse_levels = static_cast<int>(p.integer("reverse_levels", o.reverse_levels, 0, 5));
   {
-    // The search's table is (steps + 1) x bins x (levels + 1), bins = levels x steps + 1: bound
-    // it, so that a long horizon on a fine step is an error and not gigabytes.
+    // The search's table is (steps + 1) x bins x (levels + reverse + 1), bins at most
+    // (levels + reverse) x steps + 1: bound it, so that a long horizon on a fine step is an
+    // error and not gigabytes.
     const double steps = std::round(o.horizon / o.time_step);
-    const double cells = (steps + 1) * (o.speed_levels * steps + 1) * (o.speed_levels + 1);
+    const double all = o.speed_levels + o.reverse_levels;
+    const double cells = (steps + 1) * (all * steps + 1) * (all + 1);
     if (cells > 4e6) {
       p.raw(p.has("horizon")     ? "horizon"
             : p.has("time_step") ? "time_step"
                                  : "speed_levels")
           ->fail(
-              "horizon / time_step and speed_levels whose search table (steps + 1) x (levels x "
-              "steps + 1) x (levels + 1) stays within 4e6 cells",
+              "horizon / time_step, speed_levels and reverse_levels whose search table (steps + "
+              "1) x (levels x steps + 1) x (levels + 1), levels counting both directions, stays "
+              "within 4e6 cells",
               std::to_string(static_cast<long long>(cells)) + " cells");
     }
   }
@@ -53,6 +57,12 @@ TimeAwareParams readTimeAwareParams(const nav::ControllerConfig& config, nav::Pa
   o.switch_cost = p.number("switch_cost", o.switch_cost, 0.0, 1e6);
   o.early_progress_weight = p.number("early_progress_weight", o.early_progress_weight, 0.0, 1e6);
   o.conflict_cost = p.number("conflict_cost", o.conflict_cost, 0.0, 1e9);
+  o.soft_conflict_cost = p.number("soft_conflict_cost", o.soft_conflict_cost, 0.0, 1e9);
+  o.max_reverse_distance = p.number("max_reverse_distance", o.max_reverse_distance, 0.0, 5.0, "m");
+  o.reverse_weight = p.number("reverse_weight", o.reverse_weight, 0.0, 1e6);
+  o.turn_back_ratio = p.number("turn_back_ratio", o.turn_back_ratio, 0.0, 1.0);
+  o.turn_back_memory = p.number("turn_back_memory", o.turn_back_memory, 0.0, 60.0, "s");
+  o.turn_back_min_speed = p.number("turn_back_min_speed", o.turn_back_min_speed, 0.0, 10.0, "m/s");
   o.wait_buffer = p.number("wait_buffer", o.wait_buffer, 0.0, 10.0, "m");
   o.lane_presence_weight = p.number("lane_presence_weight", o.lane_presence_weight, 0.0, 1e6);
   o.robot_radius = p.number("robot_radius", o.robot_radius, 0.0, 10.0, "m");
@@ -186,6 +196,10 @@ struct Polyline {
   }
 };
 
+constexpr char kSoft = 1;
+constexpr char kHard = 2;
+constexpr char kStatic = 3;
+
 double smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);
   return x * x * (3.0 - 2.0 * x);
@@ -224,7 +238,10 @@ struct TimeAwareController::Candidate {
 
 TimeAwareController::TimeAwareController(const TimeAwareParams& params, Bus* bus,
                                          const nav::CostmapNode* costmap)
-    : params_(params), bus_(bus), costmap_node_(costmap) {
+    : params_(params),
+      bus_(bus),
+      costmap_node_(costmap),
+      turn_back_(params.turn_back_ratio, params.turn_back_memory, params.turn_back_min_speed) {
   if (bus_ == nullptr) return;
   tf_ = std::make_unique<TransformBuffer>(*bus_);
   bus_->subscribe<msg::OccupancyGrid>(names::kMap, [this](const msg::OccupancyGrid& m) {
@@ -278,8 +295,35 @@ double TimeAwareController::robotRadius() const {
   return 0.21;
 }
 
-std::vector<Prediction> TimeAwareController::predictPeople(const Pose2D& map_to_odom,
-                                                           Time now) const {
+std::vector<msg::Obstacle> TurnBackHypotheses::update(const msg::ObstacleArray& tracks) {
+  std::vector<msg::Obstacle> out = tracks.obstacles;
+  std::map<std::string, Peak> seen;
+  for (const msg::Obstacle& o : tracks.obstacles) {
+    const Vec2 v{o.velocity.x, o.velocity.y};
+    const double speed = v.norm();
+    Peak peak;
+    if (auto it = peaks_.find(o.id); it != peaks_.end()) peak = it->second;
+    // The peak is the fastest speed, held while the track walks near it (within 15 %) and for
+    // `memory` s after.
+    if (speed >= peak.speed || (tracks.header.stamp - peak.stamp).seconds() > memory_) {
+      peak = {v, speed, tracks.header.stamp};
+    } else if (speed >= 0.85 * peak.speed) {
+      peak.velocity = v * (peak.speed / speed);
+      peak.stamp = tracks.header.stamp;
+    }
+    seen[o.id] = peak;
+    if (ratio_ > 0.0 && peak.speed >= min_speed_ && speed < ratio_ * peak.speed) {
+      msg::Obstacle back = o;
+      back.velocity.x = -peak.velocity.x;
+      back.velocity.y = -peak.velocity.y;
+      out.push_back(back);
+    }
+  }
+  peaks_ = std::move(seen);
+  return out;
+}
+
+std::vector<Prediction> TimeAwareController::predictPeople(const Pose2D& map_to_odom, Time now) {
   std::vector<Prediction> out;
   if (bus_ == nullptr) return out;
   const msg::ObstacleArray* tracks = bus_->latest<msg::ObstacleArray>(params_.tracks_topic);
@@ -288,7 +332,8 @@ std::vector<Prediction> TimeAwareController::predictPeople(const Pose2D& map_to_
   const double c = std::cos(map_to_odom.theta);
   const double s = std::sin(map_to_odom.theta);
   uint64_t serial = 0;
-  for (const msg::Obstacle& o : tracks->obstacles) {
+  const std::vector<msg::Obstacle> hypotheses = turn_back_.update(*tracks);
+  for (const msg::Obstacle& o : hypotheses) {
     Prediction p = predictor.predict(agentFromObstacle(o, ++serial, 0.15));
     // Into the odom frame: means moved, covariances rotated.
     for (PredictedState& st : p.states) {
@@ -322,7 +367,14 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
   const int levels = P.speed_levels;
   const double dv = P.max_vel_x / levels;
   const double ds = dv * P.time_step;
-  const int bins = levels * steps + 1;
+  // Path bins: `back` behind the robot (reverse, straight back along its heading, at most
+  // max_reverse_distance), then levels x steps + 1 from the robot on.
+  const int rev = P.reverse_levels;
+  const int back =
+      rev > 0 ? std::min(rev * steps, static_cast<int>(std::floor(P.max_reverse_distance / ds)))
+              : 0;
+  const int bins = back + levels * steps + 1;
+  const int nj = levels + rev + 1;  // speed index jj: level jj - rev
 
   // The reference polyline from the robot's projection on.
   Polyline ref;
@@ -360,7 +412,8 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
   // shape: the distance from their centre to the robot's footprint box (or disc).
   struct Disc {
     Vec2 c;
-    double need;
+    double need;  ///< radius + safety margin + the prediction's uncertainty
+    double hard;  ///< radius + safety margin
   };
   const RobotShape shape = robotShape();
   const Vec2 heading_now{std::cos(pose.theta), std::sin(pose.theta)};
@@ -374,7 +427,7 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
         const double extra =
             std::min(P.max_uncertainty, P.uncertainty_scale * st.covariance.maxSigma());
         discs[static_cast<std::size_t>(k)].push_back(
-            {st.mean, p.agent.radius + P.safety_margin + extra});
+            {st.mean, p.agent.radius + P.safety_margin + extra, p.agent.radius + P.safety_margin});
       }
     }
   }
@@ -401,7 +454,7 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
   double best_total = std::numeric_limits<double>::infinity();
   Result best_r;
   Candidate best_cand;
-  const int j0 = std::clamp(static_cast<int>(std::lround(speed / dv)), 0, levels);
+  const int j0 = std::clamp(static_cast<int>(std::lround(speed / dv)), back > 0 ? -rev : 0, levels);
   const int up = std::max(1, static_cast<int>(std::floor(P.acc_lim_x * P.time_step / dv + 1e-9)));
   const int down =
       std::max(1, static_cast<int>(std::floor(-P.decel_lim_x * P.time_step / dv + 1e-9)));
@@ -409,8 +462,8 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
   std::vector<char> lane(static_cast<std::size_t>(bins));
   std::vector<char> wide_lane(static_cast<std::size_t>(bins));
   std::vector<double> progress(static_cast<std::size_t>(bins));
-  const double max_progress = std::min(path_end, (bins - 1) * ds);
-  std::vector<float> cost(static_cast<std::size_t>((steps + 1) * bins * (levels + 1)));
+  const double max_progress = std::min(path_end, (bins - 1 - back) * ds);
+  std::vector<float> cost(static_cast<std::size_t>((steps + 1) * bins * nj));
   std::vector<int32_t> parent(cost.size());
   for (int ci = 0; ci < static_cast<int>(P.lateral_offsets.size()); ++ci) {
     const double d = P.lateral_offsets[static_cast<std::size_t>(ci)];
@@ -423,7 +476,7 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
       cand.path.push(ref.at(sc) + Vec2{-t.y, t.x} * off);
       cand.ref_s.push_back(sc);
       if (s >= path_end) break;
-      if (cand.path.length() > ds * (bins - 1) + geometric) break;
+      if (cand.path.length() > ds * (bins - 1 - back) + geometric) break;
     }
     // Static: the first blocked point along the candidate ends it.
     double s_block = std::min(cand.path.length(), path_end + std::fabs(d));
@@ -442,32 +495,57 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
         break;
       }
     }
+    // Behind the robot: the first blocked point going back ends the reverse bins.
+    double s_back_block = -(back * ds) - 1.0;
+    for (int b = back - 1; b >= 0; --b) {
+      const double sb = (b - back) * ds;
+      const Vec2 q = pose.position() + heading_now * sb;
+      const auto cell = costmap.worldToMap(q);
+      if (cell && costmap.cost(cell->x, cell->y) >= P.lethal_cost &&
+          costmap.cost(cell->x, cell->y) != msg::kNoInformation && !masked(q)) {
+        s_back_block = sb + geometric;
+        break;
+      }
+    }
     // The occupancy table.
     std::fill(occ.begin(), occ.end(), 0);
     std::fill(lane.begin(), lane.end(), 0);
     std::fill(wide_lane.begin(), wide_lane.end(), 0);
     for (int b = 0; b < bins; ++b) {
-      const double s = b * ds;
-      progress[static_cast<std::size_t>(b)] = cand.progressAt(s);
-      const Vec2 q = cand.path.at(s);
-      // The box turns from the robot's heading now to the path's over the first half metre.
-      const Vec2 tangent = cand.path.tangent(s);
-      const double f = std::min(1.0, s / 0.5);
-      const Vec2 mix = heading_now * (1.0 - f) + tangent * f;
-      const Vec2 t = mix.squaredNorm() > 1e-12 ? mix * (1.0 / mix.norm()) : tangent;
-      const bool beyond = s > s_block + 1e-9;
+      const double s = (b - back) * ds;
+      Vec2 q;
+      Vec2 t = heading_now;
+      bool beyond = false;
+      if (s < 0.0) {
+        progress[static_cast<std::size_t>(b)] = s;
+        q = pose.position() + heading_now * s;
+        beyond = s < s_back_block - 1e-9;
+      } else {
+        progress[static_cast<std::size_t>(b)] = cand.progressAt(s);
+        q = cand.path.at(s);
+        // The box turns from the robot's heading now to the path's over the first half metre.
+        const Vec2 tangent = cand.path.tangent(s);
+        const double f = std::min(1.0, s / 0.5);
+        const Vec2 mix = heading_now * (1.0 - f) + tangent * f;
+        t = mix.squaredNorm() > 1e-12 ? mix * (1.0 / mix.norm()) : tangent;
+        beyond = s > s_block + 1e-9;
+      }
       for (int k = 0; k <= steps; ++k) {
-        char o = beyond ? 2 : 0;
+        // 0 free, kSoft within a prediction's uncertainty only, kHard within the radius and the
+        // safety margin of a predicted centre, kStatic beyond a static obstacle.
+        char o = beyond ? kStatic : 0;
         if (!o) {
           for (const Disc& disc : discs[static_cast<std::size_t>(k)]) {
-            if (shape.distance(q, t, disc.c) < disc.need) {
-              o = 1;
+            const double dist = shape.distance(q, t, disc.c);
+            if (dist < disc.hard) {
+              o = kHard;
               break;
             }
+            if (dist < disc.need) o = kSoft;
           }
         }
         occ[static_cast<std::size_t>(k * bins + b)] = o;
-        if (o == 1) lane[static_cast<std::size_t>(b)] = 1;
+        if (o == kSoft || o == kHard) lane[static_cast<std::size_t>(b)] = 1;
         if (!wide_lane[static_cast<std::size_t>(b)]) {
           for (const Disc& disc : discs[static_cast<std::size_t>(k)]) {
             if (shape.distance(q, t, disc.c) < disc.need + P.wait_buffer) {
@@ -480,7 +558,7 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
     }
     // The dynamic program over (step, bin, speed level).
     const auto idx = [&](int k, int b, int j) {
-      return static_cast<std::size_t>((k * bins + b) * (levels + 1) + j);
+      return static_cast<std::size_t>((k * bins + b) * nj + j);
     };
     std::fill(cost.begin(), cost.end(), std::numeric_limits<float>::infinity());
     // A heading error larger than rotate_in_place_angle is first turned on the spot (what the
@@ -495,40 +573,53 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
             ? static_cast<int>(std::ceil((heading_error - P.rotate_in_place_angle + 0.2) /
                                          (P.max_vel_theta * P.time_step)))
             : 0;
-    cost[idx(0, 0, turn_steps > 0 ? 0 : j0)] = 0.0F;
+    cost[idx(0, back, (turn_steps > 0 ? 0 : j0) + rev)] = 0.0F;
     int depth = 0;
     for (int k = 0; k < steps; ++k) {
       bool any = false;
       for (int b = 0; b < bins; ++b) {
-        for (int j = 0; j <= levels; ++j) {
-          const float c0 = cost[idx(k, b, j)];
+        for (int jj = 0; jj < nj; ++jj) {
+          const float c0 = cost[idx(k, b, jj)];
           if (!std::isfinite(c0)) continue;
+          const int j = jj - rev;
+          // Turning on the spot first: neither forwards nor backwards.
           const int top = k < turn_steps ? 0 : std::min(levels, j + up);
-          for (int jn = std::max(0, j - down); jn <= top; ++jn) {
+          const int bottom = k < turn_steps ? 0 : std::max(back > 0 ? -rev : 0, j - down);
+          for (int jn = bottom; jn <= top; ++jn) {
             const int bn = b + jn;
-            if (bn >= bins) continue;
+            if (bn >= bins || bn < 0) continue;
             const char here = occ[static_cast<std::size_t>((k + 1) * bins + bn)];
-            if (here == 2) continue;  // the static world: never
+            if (here == kStatic) continue;  // the static world: never
             // A conflict with a predicted person is not forbidden but costs more than any
             // profile without one, the sooner the more: when every profile has one, the best
             // is the one whose first conflict is latest (a person walking into the robot
             // wherever it stands leaves it this much to do).
-            const bool conflict =
-                here == 1 || (jn > 0 && occ[static_cast<std::size_t>(k * bins + bn)] == 1);
+            // A conflict only within a prediction's uncertainty costs soft_conflict_cost: standing
+            // at a lane's edge where a person may pass close is far better than a profile that
+            // meets their predicted disc.
+            const char before = jn != 0 ? occ[static_cast<std::size_t>(k * bins + bn)] : 0;
+            const char worst =
+                std::max(here == kStatic ? char{0} : here, before == kStatic ? char{0} : before);
             // Distance still to go at every step: of two profiles that end equally far, the one
             // that got ahead sooner (ready at a lane's edge when its gap comes).
             double c = c0 + 0.01 * std::abs(jn - j) +
                        P.early_progress_weight *
                            (max_progress - progress[static_cast<std::size_t>(bn)]) / steps;
             if (wide_lane[static_cast<std::size_t>(bn)]) c += P.lane_presence_weight;
-            if (conflict) c += P.conflict_cost * (2.0 - static_cast<double>(k + 1) / steps);
-            if (jn == 0) {
+            if (worst == kHard) c += P.conflict_cost * (2.0 - static_cast<double>(k + 1) / steps);
+            if (worst == kSoft) {
+              c += P.soft_conflict_cost * (2.0 - static_cast<double>(k + 1) / steps);
+            }
+            // Standing, or creeping forwards at the lowest speed (a wait in disguise), near a
+            // lane costs lane_wait_weight: cross it briskly, or back out of it.
+            if (jn == 0 || (jn == 1 && wide_lane[static_cast<std::size_t>(bn)])) {
               c += wide_lane[static_cast<std::size_t>(bn)] ? P.lane_wait_weight : P.wait_weight;
             }
-            const std::size_t n = idx(k + 1, bn, jn);
+            if (jn < 0) c += P.reverse_weight;
+            const std::size_t n = idx(k + 1, bn, jn + rev);
             if (c < cost[n]) {
               cost[n] = static_cast<float>(c);
-              parent[n] = b * (levels + 1) + j;
+              parent[n] = static_cast<int32_t>(b * nj + jj);
               any = true;
             }
           }
@@ -541,12 +632,12 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
     Result r;
     r.depth = depth;
     int end_b = -1;
-    int end_j = -1;
+    int end_jj = -1;
     for (int b = 0; b < bins; ++b) {
-      for (int j = 0; j <= levels; ++j) {
-        const float c0 = cost[idx(depth, b, j)];
+      for (int jj = 0; jj < nj; ++jj) {
+        const float c0 = cost[idx(depth, b, jj)];
         if (!std::isfinite(c0)) continue;
-        const double s = b * ds;
+        const double s = (b - back) * ds;
         const bool at_end = s >= std::min(s_block, path_end) - ds;
         // Progress lost against the most the horizon allows (the path's end when nearer): a
         // candidate that a static obstacle cuts short pays for it.
@@ -556,22 +647,22 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
         if (c < r.cost) {
           r.cost = c;
           end_b = b;
-          end_j = j;
+          end_jj = jj;
         }
       }
     }
     if (end_b < 0) continue;
     r.speeds.assign(static_cast<std::size_t>(depth), 0);
-    for (int k = depth, b = end_b, j = end_j; k > 0; --k) {
+    for (int k = depth, b = end_b, jj = end_jj; k > 0; --k) {
+      const int j = jj - rev;
       r.speeds[static_cast<std::size_t>(k - 1)] = j;
       if (j == 0 && lane[static_cast<std::size_t>(b)]) r.lane_wait += P.time_step;
-      if (occ[static_cast<std::size_t>(k * bins + b)] == 1 ||
-          (j > 0 && occ[static_cast<std::size_t>((k - 1) * bins + b)] == 1)) {
-        ++r.conflicts;
-      }
-      const int pr = parent[idx(k, b, j)];
-      b = pr / (levels + 1);
-      j = pr % (levels + 1);
+      const char at = occ[static_cast<std::size_t>(k * bins + b)];
+      const char before = j != 0 ? occ[static_cast<std::size_t>((k - 1) * bins + b)] : 0;
+      if (at == kSoft || at == kHard || before == kSoft || before == kHard) ++r.conflicts;
+      const int pr = parent[idx(k, b, jj)];
+      b = pr / nj;
+      jj = pr % nj;
     }
     double total = r.cost + P.offset_weight * std::fabs(d);
     if (depth < steps) total += 1e6 * (steps - depth);
@@ -613,7 +704,7 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
   for (int j : best_r.speeds) {
     snap.speeds.push_back(j * dv);
     s += j * ds;
-    snap.profile.push_back(best_cand.path.at(s));
+    snap.profile.push_back(s >= 0.0 ? best_cand.path.at(s) : pose.position() + heading_now * s);
   }
   // The chosen candidate, for the heading.
   candidate_path_ = best_cand.path.points;
@@ -711,8 +802,7 @@ nav::ControlResult TimeAwareController::computeVelocityCommands(const nav::Costm
 
   const double dt_cycle = last_cycle_ ? std::max(1e-3, (now - *last_cycle_).seconds()) : 0.05;
   last_cycle_ = now;
-  snapshot_ = plan(costmap, pose, std::max(0.0, velocity.x), reference,
-                   predictPeople(plan_to_local, now), now);
+  snapshot_ = plan(costmap, pose, velocity.x, reference, predictPeople(plan_to_local, now), now);
 
   double v = snapshot_.speeds.empty() ? 0.0 : snapshot_.speeds.front();
   double w = 0.0;
@@ -721,6 +811,8 @@ nav::ControlResult TimeAwareController::computeVelocityCommands(const nav::Costm
     goal_turning_ = true;  // the goal checker is stateful too: once there, only turn
     v = 0.0;
     w = P.rotate_gain * angleDiff(goal.theta, pose.theta);
+  } else if (v < 0.0) {
+    w = 0.0;  // backing out of a lane: straight back along the heading, as planned
   } else {
     // Pure pursuit on the chosen candidate.
     Polyline path;
@@ -741,7 +833,8 @@ nav::ControlResult TimeAwareController::computeVelocityCommands(const nav::Costm
   w = std::clamp(w, -P.max_vel_theta, P.max_vel_theta);
   // Acceleration limits over this cycle.
   v = std::clamp(v, last_v_ + P.decel_lim_x * dt_cycle, last_v_ + P.acc_lim_x * dt_cycle);
-  v = std::clamp(v, 0.0, P.max_vel_x);
+  v = std::clamp(v, P.reverse_levels > 0 ? -P.reverse_levels * P.max_vel_x / P.speed_levels : 0.0,
+                 P.max_vel_x);
   w = std::clamp(w, last_w_ - P.acc_lim_theta * dt_cycle, last_w_ + P.acc_lim_theta * dt_cycle);
   if (bus_ != nullptr && ttcStop(pose, v, w, plan_to_local, now)) {
     snapshot_.ttc_stop = true;

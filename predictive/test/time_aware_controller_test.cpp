@@ -94,6 +94,78 @@ TEST(TimeAwareController, WaitsBeforeTheLaneNotInIt) {
   EXPECT_LT(s.profile.back().x, 0.8 - 0.15 - 0.21 - 0.1 + 1e-6);
 }
 
+TEST(TimeAwareController, BacksOutOfALaneThatAPersonWillSweep) {
+  // The robot stands with its front in a lane that a file of people sweeps without a gap
+  // (1.5 m apart at 1 m/s on x = 0.35): forwards it cannot cross, standing it is walked into
+  // (the next person is 2 s away); only backing out of the lane keeps the clearance.
+  TimeAwareParams p = testParams();
+  p.lateral_offsets = {0.0};
+  std::vector<Prediction> people;
+  for (double y0 = -12.5; y0 <= -2.0; y0 += 1.5) people.push_back(crossing(0.35, y0, 1.0));
+  TimeAwareController c(p, nullptr, nullptr);
+  const PlanSnapshot s = c.plan(freeGrid(), {0, 0, 0}, 0.0, straightPath(4.0), people, Time{});
+  ASSERT_FALSE(s.speeds.empty());
+  EXPECT_LT(s.speeds.front(), 0.0);
+  EXPECT_GE(s.speeds.front(), -p.reverse_levels * p.max_vel_x / p.speed_levels - 1e-9);
+  EXPECT_GE(minClearance(s, p), p.safety_margin - 1e-6);
+
+  // Without reverse the least bad profile comes within the person's radius + margin.
+  p.reverse_levels = 0;
+  TimeAwareController forward_only(p, nullptr, nullptr);
+  const PlanSnapshot f =
+      forward_only.plan(freeGrid(), {0, 0, 0}, 0.0, straightPath(4.0), people, Time{});
+  EXPECT_FALSE(f.feasible);
+  EXPECT_LT(minClearance(f, p), p.safety_margin);
+}
+
+TEST(TimeAwareController, GrazesAPersonsUncertaintyBandRatherThanMeetTheirDisc) {
+  // Every profile meets the uncertainty band of people who pass 0.6 m ahead (0.39 m from the
+  // robot's disc, inside their 0.2 m + 0.3 m of margin and uncertainty): standing
+  // at the lane's edge only grazes it (a soft conflict), driving on meets their disc.
+  TimeAwareParams p = testParams();
+  p.lateral_offsets = {0.0};
+  p.reverse_levels = 0;
+  p.max_uncertainty = 0.3;
+  std::vector<Prediction> people;
+  for (double y0 = -12.5; y0 <= -1.0; y0 += 1.5) people.push_back(crossing(0.6, y0, 1.0));
+  TimeAwareController c(p, nullptr, nullptr);
+  const PlanSnapshot s = c.plan(freeGrid(), {0, 0, 0}, 0.0, straightPath(4.0), people, Time{});
+  ASSERT_FALSE(s.profile.empty());
+  EXPECT_FALSE(s.feasible);
+  EXPECT_GE(minClearance(s, p), p.safety_margin - 1e-6);
+}
+
+TEST(TurnBackHypotheses, ASlowingTrackIsAlsoPredictedWalkingBack) {
+  TurnBackHypotheses h(0.6, 3.0, 0.5);
+  msg::ObstacleArray tracks;
+  msg::Obstacle o;
+  o.id = "a";
+  o.velocity = {0.0, 1.0, 0.0};
+  tracks.obstacles = {o};
+  // Walking at 1 m/s for 4 s (longer than the memory: the peak is held while near it).
+  for (int i = 0; i <= 20; ++i) {
+    tracks.header.stamp = Time::fromSeconds(0.2 * i);
+    EXPECT_EQ(h.update(tracks).size(), 1U);
+  }
+  // Slowing at the lane's end: a reversed copy at the peak speed.
+  tracks.obstacles[0].velocity = {0.0, 0.25, 0.0};
+  tracks.header.stamp = Time::fromSeconds(4.2);
+  const std::vector<msg::Obstacle> out = h.update(tracks);
+  ASSERT_EQ(out.size(), 2U);
+  EXPECT_DOUBLE_EQ(out[0].velocity.y, 0.25);
+  EXPECT_NEAR(out[1].velocity.y, -1.0, 1e-9);
+  // A track that was never fast, or one that is gone, has none.
+  TurnBackHypotheses slow(0.6, 3.0, 0.5);
+  msg::ObstacleArray walker;
+  walker.obstacles = {o};
+  walker.obstacles[0].velocity = {0.0, 0.3, 0.0};
+  EXPECT_EQ(slow.update(walker).size(), 1U);
+  walker.obstacles[0].velocity = {0.0, 0.1, 0.0};
+  EXPECT_EQ(slow.update(walker).size(), 1U);
+  tracks.obstacles.clear();
+  EXPECT_TRUE(h.update(tracks).empty());
+}
+
 TEST(TimeAwareController, StopsBeforeALethalCellOnThePath) {
   TimeAwareParams p = testParams();
   p.lateral_offsets = {0.0};

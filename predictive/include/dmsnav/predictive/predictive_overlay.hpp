@@ -69,7 +69,7 @@ controller_server:
       speed_levels: 4
       lateral_offsets: [0.0, -0.4, 0.4, -0.8, 0.8]
       robot_radius: 0.0
-      safety_margin: 0.08
+      safety_margin: 0.05
       uncertainty_scale: 1.0
       max_uncertainty: 0.1
       xy_goal_tolerance: 0.25

@@ -26,6 +26,7 @@
 /// path's centre line, as DWB's BaseObstacle critic does; it drives forward only.
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -62,16 +63,29 @@ struct TimeAwareParams {
   double switch_cost{20.0};           ///< cost of leaving the last cycle's candidate
   double early_progress_weight{5.0};  ///< cost per metre still to go, summed over the steps
   double conflict_cost{1000.0};       ///< cost of a step in conflict with a predicted person
+  /// cost of a step that comes within a prediction's uncertainty of a person but not within
+  /// their radius + safety_margin
+  double soft_conflict_cost{2.0};
+  /// speed levels backwards (reverse at most reverse_levels x max_vel_x / speed_levels); 0: never
+  int reverse_levels{1};
+  double max_reverse_distance{0.5};  ///< m the search may back up within its horizon
+  double reverse_weight{1.0};        ///< cost per step moving backwards
+  /// A track slower than turn_back_ratio x its fastest speed of the last turn_back_memory s
+  /// (at least turn_back_min_speed) may be turning back: it is also predicted walking back at
+  /// that speed (a person who slows at a lane's end or a wall mostly turns round). 0: never.
+  double turn_back_ratio{0.6};
+  double turn_back_memory{3.0};     ///< s
+  double turn_back_min_speed{0.5};  ///< m/s
   /// m; a place to wait keeps this much more than the clearance from every predicted sweep, so
   /// that a small change of the prediction or of the robot's heading does not put it inside.
   double wait_buffer{0.1};
   /// Cost of every step spent within wait_buffer of a lane, moving or not: lanes are crossed
   /// briskly, not crept through.
-  double lane_presence_weight{1.0};
+  double lane_presence_weight{0.2};
   /// m; 0: the robot is the bounding box of the local costmap's footprint (a disc of this radius
   /// otherwise).
   double robot_radius{0.0};
-  double safety_margin{0.08};         ///< m, between the robot's shape and a person's disc
+  double safety_margin{0.05};         ///< m, between the robot's shape and a person's disc
   double uncertainty_scale{1.0};      ///< sigmas of the predicted position added to the clearance
   double max_uncertainty{0.1};        ///< m, at most this added
   double lethal_cost{253.0};          ///< costmap cells this high on the path block it
@@ -79,7 +93,7 @@ struct TimeAwareParams {
   double track_mask_lag{0.5};         ///< s of the person's past path masked too (stale marks)
   double progress_weight{10.0};       ///< cost per metre of progress lost at the horizon
   double wait_weight{0.05};           ///< cost per step stopped outside a lane
-  double lane_wait_weight{20.0};      ///< cost per step stopped inside a lane
+  double lane_wait_weight{1.0};       ///< cost per step stopped inside a lane
   double end_in_lane_weight{5.0};     ///< cost of a plan that ends inside a lane
   double lookahead_distance{0.6};     ///< m, pure pursuit
   double rotate_in_place_angle{1.0};  ///< rad, larger heading errors turn on the spot first
@@ -133,6 +147,31 @@ struct PlanSnapshot {
   double max_uncertainty{0.1};            ///< m, the cap on the uncertainty added to the clearance
 };
 
+/// The turn-back hypotheses: a track slower than `ratio` x its fastest speed of the last
+/// `memory` s (at least `min_speed`) may be turning round, so it is also predicted walking back
+/// at that speed. A person who slows at a lane's end or a wall mostly turns round, and a
+/// constant-velocity filter takes a second to see it (a track at 0.25 m/s at the turn of a 1 m/s
+/// walk predicts them 1.5 m short of where they will be 2 s on).
+class TurnBackHypotheses {
+ public:
+  TurnBackHypotheses(double ratio, double memory, double min_speed)
+      : ratio_(ratio), memory_(memory), min_speed_(min_speed) {}
+  /// The tracks of `tracks`, then one reversed copy of each slowing track. Tracks not in
+  /// `tracks` are forgotten.
+  std::vector<msg::Obstacle> update(const msg::ObstacleArray& tracks);
+
+ private:
+  struct Peak {
+    Vec2 velocity{};
+    double speed{0.0};
+    Time stamp{};
+  };
+  double ratio_;
+  double memory_;
+  double min_speed_;
+  std::map<std::string, Peak> peaks_{};
+};
+
 class TimeAwareController : public nav::LocalController {
  public:
   /// With `bus` null (checking a parameter file) nothing subscribes.
@@ -154,7 +193,7 @@ class TimeAwareController : public nav::LocalController {
 
  private:
   struct Candidate;
-  std::vector<Prediction> predictPeople(const Pose2D& map_to_odom, Time now) const;
+  std::vector<Prediction> predictPeople(const Pose2D& map_to_odom, Time now);
   bool ttcStop(const Pose2D& pose, double v, double w, const Pose2D& map_to_odom, Time now);
   double robotRadius() const;
   RobotShape robotShape() const;
@@ -170,6 +209,7 @@ class TimeAwareController : public nav::LocalController {
   PlanSnapshot snapshot_{};
   int previous_candidate_{-1};  ///< none yet: no hysteresis on a new plan
   int ttc_hits_{0};
+  TurnBackHypotheses turn_back_;
   double last_v_{0.0};
   double last_w_{0.0};
   std::optional<Time> last_cycle_{};
