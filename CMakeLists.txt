@@ -25,6 +25,7 @@ include(CTest)  # defines BUILD_TESTING
 
 include(cmake/warnings.cmake)
 include(cmake/fuzz.cmake)
+include(cmake/pch.cmake)
 
 find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)

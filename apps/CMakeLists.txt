@@ -4,6 +4,7 @@ list(REMOVE_ITEM cli_srcs ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cpp)
 add_library(dmsnav_cli STATIC ${cli_srcs})
 target_include_directories(dmsnav_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dmsnav_cli PUBLIC dmsnav::eval PRIVATE dmsnav::warnings)
+dmsnav_precompile(dmsnav_cli HEADERS <yaml-cpp/yaml.h> <nlohmann/json.hpp>)
 
 add_executable(dmsnav src/main.cpp)
 target_link_libraries(dmsnav PRIVATE dmsnav_cli dmsnav::warnings)

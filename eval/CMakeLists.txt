@@ -1,4 +1,5 @@
-dmsnav_layer(NAME eval DEPS dmsnav::core dmsnav::bt dmsnav::sim dmsnav::nav dmsnav::dynamic dmsnav::predictive dmsnav::supervisor nlohmann_json::nlohmann_json)
+dmsnav_layer(NAME eval DEPS dmsnav::core dmsnav::bt dmsnav::sim dmsnav::nav dmsnav::dynamic dmsnav::predictive dmsnav::supervisor nlohmann_json::nlohmann_json
+             PCH <yaml-cpp/yaml.h> <nlohmann/json.hpp>)
 target_compile_definitions(dmsnav_eval PRIVATE DMSNAV_EVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # libFuzzer targets (cmake/fuzz.cmake, docs/fuzzing.md; tools/run_fuzzers.sh runs them).

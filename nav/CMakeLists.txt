@@ -1,4 +1,4 @@
-dmsnav_layer(NAME nav DEPS dmsnav::core dmsnav::bt)
+dmsnav_layer(NAME nav DEPS dmsnav::core dmsnav::bt PCH <yaml-cpp/yaml.h>)
 
 # libFuzzer targets (cmake/fuzz.cmake, docs/fuzzing.md; tools/run_fuzzers.sh runs them).
 if(DMSNAV_FUZZ)

@@ -4,4 +4,4 @@
 # The tests render people through the simulator's LIDAR and read ETH/UCY through its parser, so
 # they (only they) link the simulator.
 dmsnav_layer(NAME predictive DEPS dmsnav::core dmsnav::nav dmsnav::dynamic Eigen3::Eigen
-             TEST_DEPS dmsnav::sim)
+             TEST_DEPS dmsnav::sim PCH <yaml-cpp/yaml.h> <Eigen/Core>)
