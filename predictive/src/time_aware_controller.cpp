@@ -495,14 +495,28 @@ PlanSnapshot TimeAwareController::plan(const nav::Costmap2D& costmap, const Pose
         break;
       }
     }
-    // Behind the robot: the first blocked point going back ends the reverse bins.
+    // Behind the robot: the first blocked point going back ends the reverse bins. The centre
+    // must stay off inscribed cells (lethal_cost) and, for a box footprint, its rear corners
+    // and rear edge off obstacle cells (a footprint off-centre, as the waffle's, reaches
+    // further back than its inscribed radius).
     double s_back_block = -(back * ds) - 1.0;
+    const Vec2 side{-heading_now.y, heading_now.x};
+    auto obstacle_at = [&](Vec2 q, double threshold) {
+      const auto cell = costmap.worldToMap(q);
+      return cell && costmap.cost(cell->x, cell->y) >= threshold &&
+             costmap.cost(cell->x, cell->y) != msg::kNoInformation && !masked(q);
+    };
     for (int b = back - 1; b >= 0; --b) {
       const double sb = (b - back) * ds;
       const Vec2 q = pose.position() + heading_now * sb;
-      const auto cell = costmap.worldToMap(q);
-      if (cell && costmap.cost(cell->x, cell->y) >= P.lethal_cost &&
-          costmap.cost(cell->x, cell->y) != msg::kNoInformation && !masked(q)) {
+      bool blocked = obstacle_at(q, P.lethal_cost);
+      if (!blocked && shape.radius <= 0.0) {
+        const Vec2 rear = q + heading_now * shape.min_x;
+        for (double y : {shape.min_y, 0.5 * (shape.min_y + shape.max_y), shape.max_y}) {
+          blocked = blocked || obstacle_at(rear + side * y, msg::kLethalObstacle);
+        }
+      }
+      if (blocked) {
         s_back_block = sb + geometric;
         break;
       }
